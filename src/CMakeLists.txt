@@ -12,13 +12,13 @@ add_library(hdmm
   trajectory/csv_waypoints.cpp
   trajectory/time_scaling.cpp
   emla/params.cpp
-  emla/stages.cpp
   emla/pmsm.cpp
-  emla/inverter.cpp
   emla/drivetrain.cpp
   emla/efficiency_map.cpp
   emla/envelope.cpp
   study/actuator_duty.cpp
+  study/actuator_stream.cpp
+  study/affine_loads.cpp
   study/metrics.cpp
   study/payload_study.cpp
   study/sweep.cpp
@@ -42,4 +42,5 @@ target_include_directories(hdmm PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 find_package(nlohmann_json 3 REQUIRED)
-target_link_libraries(hdmm PUBLIC Eigen3::Eigen yaml-cpp hdmm_options PRIVATE nlohmann_json::nlohmann_json)
+find_package(Threads REQUIRED)
+target_link_libraries(hdmm PUBLIC Eigen3::Eigen yaml-cpp hdmm_options PRIVATE nlohmann_json::nlohmann_json Threads::Threads)

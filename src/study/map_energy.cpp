@@ -7,32 +7,42 @@
 namespace hdmm::study {
 namespace {
 
-// Index i and weight w with x between grid[i] and grid[i + 1], clamped.
+// Index i and weight w with x between grid[i] and grid[i + 1], clamped; the grid is uniform.
 void locate(const std::vector<double>& grid, double x, std::size_t& i, double& w) {
+  const std::size_t last = grid.size() - 2;
   x = std::clamp(x, grid.front(), grid.back());
-  const auto it = std::upper_bound(grid.begin(), grid.end(), x);
-  i = std::min<std::size_t>(static_cast<std::size_t>(std::max<long>(it - grid.begin() - 1, 0)),
-                            grid.size() - 2);
+  const double step = grid[1] - grid[0];
+  i = std::min(static_cast<std::size_t>((x - grid.front()) * (1.0 / step)), last);
+  // Rounding of the grid points: move to the cell that really holds x.
+  if (i > 0 && x < grid[i]) --i;
+  if (i < last && x >= grid[i + 1]) ++i;
   w = (x - grid[i]) / (grid[i + 1] - grid[i]);
 }
 
-double bilinear(const PowerMap& m, const std::vector<double>& z, double f, double v) {
-  if (v < 0) f = -f, v = -v;  // (f, v) ~ (-f, -v)
-  std::size_t i, j;
+// The grid cell of (f, v) and its bilinear weights, shared by both maps.
+struct Cell {
+  std::size_t i, j, n;
   double wf, wv;
-  locate(m.force_N, f, i, wf);
-  locate(m.speed_m_s, v, j, wv);
-  const std::size_t n = m.speed_m_s.size();
-  const double a = z[i * n + j], b = z[i * n + j + 1], c = z[(i + 1) * n + j],
-               d = z[(i + 1) * n + j + 1];
-  return (1 - wf) * ((1 - wv) * a + wv * b) + wf * ((1 - wv) * c + wv * d);
+  double of(const std::vector<double>& z) const {
+    const double a = z[i * n + j], b = z[i * n + j + 1], c = z[(i + 1) * n + j],
+                 d = z[(i + 1) * n + j + 1];
+    return (1 - wf) * ((1 - wv) * a + wv * b) + wf * ((1 - wv) * c + wv * d);
+  }
+};
+
+Cell cellOf(const PowerMap& m, double f, double v) {
+  if (v < 0) f = -f, v = -v;  // (f, v) ~ (-f, -v)
+  Cell c{0, 0, m.speed_m_s.size(), 0, 0};
+  locate(m.force_N, f, c.i, c.wf);
+  locate(m.speed_m_s, v, c.j, c.wv);
+  return c;
 }
 
 }  // namespace
 
-double PowerMap::dcPower(double f, double v) const { return bilinear(*this, dc_power_W, f, v); }
+double PowerMap::dcPower(double f, double v) const { return cellOf(*this, f, v).of(dc_power_W); }
 double PowerMap::dcEfficiency(double f, double v) const {
-  return bilinear(*this, efficiency, f, v);
+  return cellOf(*this, f, v).of(efficiency);
 }
 
 PowerMap buildPowerMap(const emla::EmlaParams& p, double vmax, double fmax, int ns, int nf,
@@ -57,21 +67,24 @@ PowerMap buildPowerMap(const emla::EmlaParams& p, double vmax, double fmax, int 
   return m;
 }
 
+void MapEnergyAccumulator::add(double w, double f, double v) {
+  const Cell cell = cellOf(*map_, f, v);
+  const double p = f * v, eta = cell.of(map_->efficiency);
+  double paper = 0;
+  if (p > 0 && eta > 0) paper = p / eta;
+  if (p < 0 && std::isfinite(eta)) paper = p * eta;
+  double dc = cell.of(map_->dc_power_W);
+  if (!regen_) paper = std::max(paper, 0.0), dc = std::max(dc, 0.0);
+  e_.paper_J += w * paper;
+  e_.power_map_J += w * dc;
+}
+
 MapEnergies mapEnergies(const PowerMap& map, const std::vector<double>& f,
                         const std::vector<double>& v, double dt, bool regen) {
-  MapEnergies e;
-  for (std::size_t k = 0; k < f.size(); ++k) {
-    const double w = (k == 0 || k + 1 == f.size()) ? 0.5 * dt : dt;  // trapezoidal weights
-    const double p = f[k] * v[k], eta = map.dcEfficiency(f[k], v[k]);
-    double paper = 0;
-    if (p > 0 && eta > 0) paper = p / eta;
-    if (p < 0 && std::isfinite(eta)) paper = p * eta;
-    double dc = map.dcPower(f[k], v[k]);
-    if (!regen) paper = std::max(paper, 0.0), dc = std::max(dc, 0.0);
-    e.paper_J += w * paper;
-    e.power_map_J += w * dc;
-  }
-  return e;
+  MapEnergyAccumulator acc(map, regen);
+  for (std::size_t k = 0; k < f.size(); ++k)
+    acc.add((k == 0 || k + 1 == f.size()) ? 0.5 * dt : dt, f[k], v[k]);  // trapezoidal
+  return acc.energies();
 }
 
 }  // namespace hdmm::study

@@ -10,44 +10,83 @@ S absolute(const S& x) {
 }
 }  // namespace
 
+double efficiencyThreshold_W(const MetricOptions& o, double peak) {
+  return std::max(o.efficiency_threshold_W, o.efficiency_threshold_fraction * peak);
+}
+
+template <class S>
+MetricSample<S> metricSample(const emla::EmlaSample<S>& e, const S& force, double speed,
+                             double threshold, double dt, const MetricSample<S>* previous) {
+  MetricSample<S> m;
+  m.force_N = force;
+  m.power_W = force * speed;
+  m.battery_power_W = e.battery_power_W;
+  if (previous)
+    m.energy_J = previous->energy_J + 0.5 * dt * (previous->battery_power_W + e.battery_power_W);
+  const double p = value(m.power_W);
+  m.generating = p < 0;
+  m.efficiency_defined =
+      std::abs(p) >= threshold &&
+      (m.generating || (value(e.terminal_power_W) > 0 && value(e.dc_power_W) > 0));
+  if (!m.efficiency_defined) return m;
+  // Motoring: delivered / drawn. Generating: returned / delivered by the load, 0 when
+  // nothing comes back (braking: the losses exceed the returned power).
+  if (!m.generating) {
+    m.efficiency_terminal = m.power_W / e.terminal_power_W;
+    m.efficiency_dc = m.power_W / e.dc_power_W;
+  } else {
+    m.efficiency_terminal =
+        value(e.terminal_power_W) < 0 ? S(e.terminal_power_W / m.power_W) : S(0);
+    m.efficiency_dc = value(e.dc_power_W) < 0 ? S(e.dc_power_W / m.power_W) : S(0);
+  }
+  return m;
+}
+
+template <class S>
+void SummaryAccumulator<S>::add(const MetricSample<S>& m, unsigned flags, double speed) {
+  const S f = absolute(m.force_N), p = absolute(m.power_W);
+  if (value(f) > value(s_.peak_force_N)) {
+    s_.peak_force_N = f;
+    s_.peak_force_sample = samples_;
+  }
+  if (value(p) > value(s_.peak_power_W)) s_.peak_power_W = p;
+  s_.peak_speed_m_s = S(std::max(value(s_.peak_speed_m_s), std::abs(speed)));
+  sum_f2_ += m.force_N * m.force_N;
+  if (m.efficiency_defined) {
+    weighted_ += m.efficiency_dc * p;
+    weight_ += p;
+  }
+  if (flags & emla::kOutsideContinuous) ++outside_;
+  s_.energy_J = m.energy_J;
+  ++samples_;
+}
+
+template <class S>
+MetricSummary<S> SummaryAccumulator<S>::summary() const {
+  using std::sqrt;
+  MetricSummary<S> s = s_;
+  if (samples_ == 0) return s;
+  const double n = static_cast<double>(samples_);
+  s.rms_force_N = sqrt(sum_f2_ / n);
+  s.mean_efficiency_dc = value(weight_) > 0 ? S(weighted_ / weight_) : S(0);
+  s.share_outside_continuous = static_cast<double>(outside_) / n;
+  return s;
+}
+
 template <class S>
 std::vector<MetricSample<S>> metricSeries(const std::vector<emla::EmlaSample<S>>& emla,
                                           const std::vector<S>& force,
                                           const std::vector<double>& speed, double dt,
                                           const MetricOptions& o) {
-  std::vector<MetricSample<S>> out(emla.size());
+  std::vector<MetricSample<S>> out;
+  out.reserve(emla.size());
   double peak = 0;
   for (std::size_t k = 0; k < emla.size(); ++k)
     peak = std::max(peak, std::abs(value(force[k]) * speed[k]));
-  const double threshold =
-      std::max(o.efficiency_threshold_W, o.efficiency_threshold_fraction * peak);
-  for (std::size_t k = 0; k < emla.size(); ++k) {
-    MetricSample<S>& m = out[k];
-    const emla::EmlaSample<S>& e = emla[k];
-    m.force_N = force[k];
-    m.power_W = force[k] * speed[k];
-    m.battery_power_W = e.battery_power_W;
-    // Trapezoidal rule for the cumulative battery energy.
-    if (k > 0)
-      m.energy_J =
-          out[k - 1].energy_J + 0.5 * dt * (out[k - 1].battery_power_W + e.battery_power_W);
-    const double p = value(m.power_W);
-    m.generating = p < 0;
-    m.efficiency_defined =
-        std::abs(p) >= threshold &&
-        (m.generating || (value(e.terminal_power_W) > 0 && value(e.dc_power_W) > 0));
-    if (!m.efficiency_defined) continue;
-    // Motoring: delivered / drawn. Generating: returned / delivered by the load, 0 when
-    // nothing comes back (braking: the losses exceed the returned power).
-    if (!m.generating) {
-      m.efficiency_terminal = m.power_W / e.terminal_power_W;
-      m.efficiency_dc = m.power_W / e.dc_power_W;
-    } else {
-      m.efficiency_terminal =
-          value(e.terminal_power_W) < 0 ? S(e.terminal_power_W / m.power_W) : S(0);
-      m.efficiency_dc = value(e.dc_power_W) < 0 ? S(e.dc_power_W / m.power_W) : S(0);
-    }
-  }
+  const double threshold = efficiencyThreshold_W(o, peak);
+  for (std::size_t k = 0; k < emla.size(); ++k)
+    out.push_back(
+        metricSample(emla[k], force[k], speed[k], threshold, dt, k > 0 ? &out[k - 1] : nullptr));
   return out;
 }
 
@@ -55,35 +94,17 @@ template <class S>
 MetricSummary<S> summarize(const std::vector<MetricSample<S>>& series,
                            const std::vector<emla::EmlaSample<S>>& emla,
                            const std::vector<double>& speed) {
-  using std::sqrt;
-  MetricSummary<S> s;
-  if (series.empty()) return s;
-  S sum_f2(0), weighted(0), weight(0);
-  std::size_t outside = 0;
-  for (std::size_t k = 0; k < series.size(); ++k) {
-    const MetricSample<S>& m = series[k];
-    const S f = absolute(m.force_N), p = absolute(m.power_W);
-    if (value(f) > value(s.peak_force_N)) {
-      s.peak_force_N = f;
-      s.peak_force_sample = k;
-    }
-    if (value(p) > value(s.peak_power_W)) s.peak_power_W = p;
-    s.peak_speed_m_s = S(std::max(value(s.peak_speed_m_s), std::abs(speed[k])));
-    sum_f2 += m.force_N * m.force_N;
-    if (m.efficiency_defined) {
-      weighted += m.efficiency_dc * p;
-      weight += p;
-    }
-    if (emla[k].flags & emla::kOutsideContinuous) ++outside;
-  }
-  const double n = static_cast<double>(series.size());
-  s.rms_force_N = sqrt(sum_f2 / n);
-  s.energy_J = series.back().energy_J;
-  s.mean_efficiency_dc = value(weight) > 0 ? S(weighted / weight) : S(0);
-  s.share_outside_continuous = static_cast<double>(outside) / n;
-  return s;
+  SummaryAccumulator<S> acc;
+  for (std::size_t k = 0; k < series.size(); ++k) acc.add(series[k], emla[k].flags, speed[k]);
+  return acc.summary();
 }
 
+template class SummaryAccumulator<double>;
+template class SummaryAccumulator<Dual>;
+template MetricSample<double> metricSample(const emla::EmlaSample<double>&, const double&, double,
+                                           double, double, const MetricSample<double>*);
+template MetricSample<Dual> metricSample(const emla::EmlaSample<Dual>&, const Dual&, double, double,
+                                         double, const MetricSample<Dual>*);
 template std::vector<MetricSample<double>> metricSeries(
     const std::vector<emla::EmlaSample<double>>&, const std::vector<double>&,
     const std::vector<double>&, double, const MetricOptions&);

@@ -8,43 +8,18 @@
 
 namespace hdmm::study {
 
-AffineLoads affineLoads(const Model& model, const IkResult& motion) {
-  const std::size_t n = motion.samples.size(), na = static_cast<std::size_t>(model.nq());
-  AffineLoads L;
-  L.dt_s = n > 1 ? motion.samples[1].t_s - motion.samples[0].t_s : 0.0;
-  for (auto* v : {&L.f0_N, &L.f1_N_kg, &L.speed_m_s, &L.accel_m_s2})
-    v->assign(na, std::vector<double>(n, 0.0));
-  Data<Dual> data(model);
-  const Dual unit_payload(0.0, Eigen::Matrix<double, 1, 1>(1.0));
-  for (std::size_t k = 0; k < n; ++k) {
-    const IkSample& s = motion.samples[k];
-    rnea<Dual>(model, data, s.q_m.cast<Dual>(), s.qd_m_s.cast<Dual>(), s.qdd_m_s2.cast<Dual>(),
-               unit_payload);
-    for (std::size_t a = 0; a < na; ++a) {
-      const Dual& f = data.actuator_force[static_cast<int>(a)];
-      L.f0_N[a][k] = f.value();
-      L.f1_N_kg[a][k] = f.derivatives()[0];
-      L.speed_m_s[a][k] = s.qd_m_s[static_cast<int>(a)];
-      L.accel_m_s2[a][k] = s.qdd_m_s2[static_cast<int>(a)];
-    }
-  }
-  return L;
-}
-
 template <class S>
 ActuatorRun<S> runActuator(const emla::EmlaParams& p, const AffineLoads& L, std::size_t a,
                            const S& m, const emla::EvaluationOptions& eo, const MetricOptions& mo) {
-  const std::size_t n = L.samples();
-  std::vector<S> force(n), speed(n), accel(n);
-  for (std::size_t k = 0; k < n; ++k) {
-    force[k] = L.f0_N[a][k] + m * L.f1_N_kg[a][k];
-    speed[k] = S(L.speed_m_s[a][k]);
-    accel[k] = S(L.accel_m_s2[a][k]);
-  }
+  ActuatorStream<S> stream(p, L, a, m, eo, mo);
   ActuatorRun<S> run;
-  run.emla = emla::evaluateSeries(p, eo, L.dt_s, force, speed, accel);
-  run.metrics = metricSeries(run.emla, force, L.speed_m_s[a], L.dt_s, mo);
-  run.summary = summarize(run.metrics, run.emla, L.speed_m_s[a]);
+  run.emla.reserve(stream.samples());
+  run.metrics.reserve(stream.samples());
+  while (stream.next()) {
+    run.emla.push_back(stream.emla());
+    run.metrics.push_back(stream.metric());
+  }
+  run.summary = stream.summary();
   return run;
 }
 
@@ -52,7 +27,39 @@ ActuatorRun<Dual> runActuatorWithSensitivity(const emla::EmlaParams& p, const Af
                                              std::size_t a, double m,
                                              const emla::EvaluationOptions& eo,
                                              const MetricOptions& mo) {
-  return runActuator<Dual>(p, L, a, Dual(m, Eigen::Matrix<double, 1, 1>(1.0)), eo, mo);
+  return runActuator<Dual>(p, L, a, seededPayload<Dual>(m), eo, mo);
+}
+
+template <class S>
+std::vector<ActuatorRun<S>> runActuatorsDirect(const Model& model, const IkResult& motion,
+                                               const std::vector<emla::EmlaParams>& emlas,
+                                               const S& m, const emla::EvaluationOptions& eo,
+                                               const MetricOptions& mo) {
+  const std::size_t n = motion.samples.size();
+  const double dt = n > 1 ? motion.samples[1].t_s - motion.samples[0].t_s : 0.0;
+  std::vector<std::vector<S>> force(emlas.size(), std::vector<S>(n));
+  std::vector<std::vector<S>> speed = force, accel = force;
+  std::vector<std::vector<double>> plain_speed(emlas.size(), std::vector<double>(n));
+  Data<S> data(model);
+  for (std::size_t k = 0; k < n; ++k) {
+    const IkSample& s = motion.samples[k];
+    rnea<S>(model, data, s.q_m.cast<S>(), s.qd_m_s.cast<S>(), s.qdd_m_s2.cast<S>(), m);
+    for (std::size_t a = 0; a < emlas.size(); ++a) {
+      const int i = static_cast<int>(a);
+      force[a][k] = data.actuator_force[i];
+      speed[a][k] = S(s.qd_m_s[i]);
+      accel[a][k] = S(s.qdd_m_s2[i]);
+      plain_speed[a][k] = s.qd_m_s[i];
+    }
+  }
+  std::vector<ActuatorRun<S>> runs(emlas.size());
+  for (std::size_t a = 0; a < emlas.size(); ++a) {
+    ActuatorRun<S>& r = runs[a];
+    r.emla = emla::evaluateSeries(emlas[a], eo, dt, force[a], speed[a], accel[a]);
+    r.metrics = metricSeries(r.emla, force[a], plain_speed[a], dt, mo);
+    r.summary = summarize(r.metrics, r.emla, plain_speed[a]);
+  }
+  return runs;
 }
 
 std::string finiteDifferenceStepProblem(double m, double dm) {
@@ -81,5 +88,15 @@ template ActuatorRun<double> runActuator(const emla::EmlaParams&, const AffineLo
 template ActuatorRun<Dual> runActuator(const emla::EmlaParams&, const AffineLoads&, std::size_t,
                                        const Dual&, const emla::EvaluationOptions&,
                                        const MetricOptions&);
+template std::vector<ActuatorRun<double>> runActuatorsDirect(const Model&, const IkResult&,
+                                                             const std::vector<emla::EmlaParams>&,
+                                                             const double&,
+                                                             const emla::EvaluationOptions&,
+                                                             const MetricOptions&);
+template std::vector<ActuatorRun<Dual>> runActuatorsDirect(const Model&, const IkResult&,
+                                                           const std::vector<emla::EmlaParams>&,
+                                                           const Dual&,
+                                                           const emla::EvaluationOptions&,
+                                                           const MetricOptions&);
 
 }  // namespace hdmm::study

@@ -28,9 +28,12 @@ std::vector<BatteryPoint> batterySizing(const SweepResult& sweep, const BatteryO
 
 double maxPayload_kg(const emla::EmlaParams& p, const AffineLoads& loads, std::size_t a,
                      double limit, const emla::EvaluationOptions& o, bool& bounded) {
-  const auto inside = [&](double m) {
-    const ActuatorRun<double> run = runActuator<double>(p, loads, a, m, o);
-    return emla::envelopeUse(p, run.emla).insidePeak();
+  const unsigned peak = emla::kCurrentLimit | emla::kVoltageLimit | emla::kSpeedLimit;
+  const auto inside = [&](double m) {  // stops at the first sample outside
+    ActuatorStream<double> run(p, loads, a, m, o);
+    while (run.next())
+      if (run.emla().flags & peak) return false;
+    return true;
   };
   bounded = true;
   if (!inside(0.0)) return 0.0;

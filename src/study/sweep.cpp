@@ -1,10 +1,14 @@
 #include "hdmm/study/sweep.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <cstdio>
+#include <exception>
 #include <functional>
 #include <limits>
+#include <optional>
+#include <thread>
 
 #include "hdmm/study/map_energy.hpp"
 
@@ -40,29 +44,23 @@ Scalars difference(const Scalars& a, const Scalars& b, double step) {
           (a.share_outside_continuous - b.share_outside_continuous) / step};
 }
 
-// Whether sample k's branch (power-flow direction, regime, flags, efficiency threshold) is
-// the same in two runs; where it differs the metrics are not differentiable in the payload.
-bool sameBranch(const ActuatorRun<double>& a, const ActuatorRun<double>& b, std::size_t k) {
-  const auto& x = a.emla[k];
-  const auto& y = b.emla[k];
+// Whether the sample just evaluated has the same branch (power-flow direction, regime,
+// flags, efficiency threshold) in two runs; where it differs the metrics are not
+// differentiable in the payload.
+bool sameBranch(const ActuatorStream<double>& a, const ActuatorStream<double>& b) {
+  const auto& x = a.emla();
+  const auto& y = b.emla();
   return x.flags == y.flags && x.regime == y.regime &&
          (x.load_power_W < 0) == (y.load_power_W < 0) &&
          (x.nut_speed_m_s * x.motor_torque_N_m < 0) == (y.nut_speed_m_s * y.motor_torque_N_m < 0) &&
          (x.dc_power_W < 0) == (y.dc_power_W < 0) &&
-         a.metrics[k].efficiency_defined == b.metrics[k].efficiency_defined;
-}
-
-std::size_t switchingSamples(const ActuatorRun<double>& a, const ActuatorRun<double>& b) {
-  std::size_t n = 0;
-  for (std::size_t k = 0; k < a.emla.size(); ++k) n += !sameBranch(a, b, k);
-  return n;
+         a.metric().efficiency_defined == b.metric().efficiency_defined;
 }
 
 bool lostInRounding(const Scalars& fd, const Scalars& exact) {
   return (fd.energy_J == 0 && exact.energy_J != 0) ||
          (fd.rms_force_N == 0 && exact.rms_force_N != 0);
 }
-
 MetricSample<double> valueOf(const MetricSample<Dual>& m) {
   return {m.power_W.value(),
           m.force_N.value(),
@@ -90,112 +88,206 @@ emla::EmlaSample<double> valueOf(const emla::EmlaSample<Dual>& s);
 
 }  // namespace
 
-SweepResult runSweep(const std::vector<emla::EmlaParams>& emlas, const AffineLoads& loads,
-                     const SweepOptions& o,
-                     const std::function<void(std::size_t, std::size_t)>& progress) {
-  SweepResult result;
-  const double nan = std::numeric_limits<double>::quiet_NaN();
-  // Steady-state maps over the duty's range at every payload of the grid (the force is affine).
-  std::vector<PowerMap> maps;
-  for (std::size_t a = 0; a < emlas.size(); ++a) {
-    double fmax = 1, vmax = 1e-6;
-    for (std::size_t k = 0; k < loads.samples(); ++k) {
-      vmax = std::max(vmax, std::abs(loads.speed_m_s[a][k]));
-      for (double m : {o.payloads_kg.front(), o.payloads_kg.back()})
-        fmax = std::max(fmax, std::abs(loads.f0_N[a][k] + m * loads.f1_N_kg[a][k]));
-    }
-    maps.push_back(buildPowerMap(emlas[a], 1.05 * vmax, 1.05 * fmax, o.map_speed_points,
-                                 o.map_force_points, o.emla));
+namespace {
+
+constexpr double kNan = std::numeric_limits<double>::quiet_NaN();
+const Scalars kUndefined{kNan, kNan, kNan, kNan, kNan, kNan, kNan};
+
+MetricSummary<double> summaryAt(const emla::EmlaParams& p, const AffineLoads& L, std::size_t a,
+                                double m, const SweepOptions& o) {
+  ActuatorStream<double> s(p, L, a, m, o.emla, o.metrics);
+  while (s.next()) {
   }
-  bool warned_rounding = false, warned_step = false;
-  const std::size_t stride = std::max<std::size_t>(
-      1, static_cast<std::size_t>(std::lround(1.0 / (o.output_rate_hz * loads.dt_s))));
-  for (std::size_t i = 0; i < o.payloads_kg.size(); ++i) {
-    const double m = o.payloads_kg[i];
-    const std::string step_problem = finiteDifferenceStepProblem(m, o.paper_step_kg);
-    if (!step_problem.empty() && !warned_step) {
-      result.warnings.push_back(step_problem + " (this payload and every larger one)");
-      warned_step = true;
-    }
-    PayloadPoint point;
-    point.payload_kg = m;
-    const double h = centralDifferenceStep_kg(m);
-    const bool keep_series = std::find(o.series_payloads_kg.begin(), o.series_payloads_kg.end(),
-                                       m) != o.series_payloads_kg.end();
-    SeriesPoint series;
-    series.payload_kg = m;
+  return s.summary();
+}
+
+// Everything the sweep computes at one payload; independent of every other payload.
+struct PayloadOutcome {
+  PayloadPoint point;
+  SeriesPoint series;
+  std::string step_problem;  // the paper's step is not resolvable here
+  bool step_lost_in_rounding = false;
+};
+
+class PayloadEvaluator {
+ public:
+  PayloadEvaluator(const std::vector<emla::EmlaParams>& emlas, const AffineLoads& loads,
+                   const SweepOptions& o)
+      : emlas_(emlas), loads_(loads), o_(o) {
+    // Steady-state maps over the duty's range at every payload of the grid (the force is
+    // affine in the payload, so the extremes are at the ends of the grid).
     for (std::size_t a = 0; a < emlas.size(); ++a) {
-      const ActuatorRun<Dual> exact =
-          runActuatorWithSensitivity(emlas[a], loads, a, m, o.emla, o.metrics);
-      const ActuatorRun<double> up =
-          runActuator<double>(emlas[a], loads, a, m + h, o.emla, o.metrics);
-      const ActuatorRun<double> down =
-          runActuator<double>(emlas[a], loads, a, std::max(m - h, 0.0), o.emla, o.metrics);
-      ActuatorPoint p;
-      p.value = values(exact.summary);
-      p.exact_per_kg = derivatives(exact.summary);
-      p.central_per_kg =
-          difference(asScalars(up.summary), asScalars(down.summary), m + h - std::max(m - h, 0.0));
-      if (step_problem.empty()) {
-        const ActuatorRun<double> base =
-            runActuator<double>(emlas[a], loads, a, m, o.emla, o.metrics);
-        const ActuatorRun<double> step =
-            runActuator<double>(emlas[a], loads, a, m + o.paper_step_kg, o.emla, o.metrics);
-        p.paper_per_kg =
-            difference(asScalars(step.summary), asScalars(base.summary), (m + o.paper_step_kg) - m);
+      double fmax = 1, vmax = 1e-6;
+      for (std::size_t k = 0; k < loads.samples(); ++k) {
+        vmax = std::max(vmax, std::abs(loads.speed_m_s[a][k]));
+        for (double m : {o.payloads_kg.front(), o.payloads_kg.back()})
+          fmax = std::max(fmax, std::abs(loads.f0_N[a][k] + m * loads.f1_N_kg[a][k]));
+      }
+      maps_.push_back(buildPowerMap(emlas[a], 1.05 * vmax, 1.05 * fmax, o.map_speed_points,
+                                    o.map_force_points, o.emla));
+    }
+    stride_ = std::max<std::size_t>(
+        1, static_cast<std::size_t>(std::lround(1.0 / (o.output_rate_hz * loads.dt_s))));
+  }
+
+  PayloadOutcome evaluate(double m, bool keep_series) const {
+    PayloadOutcome out;
+    out.point.payload_kg = m;
+    out.series.payload_kg = m;
+    if (o_.finite_difference_checks)
+      out.step_problem = finiteDifferenceStepProblem(m, o_.paper_step_kg);
+    for (std::size_t a = 0; a < emlas_.size(); ++a) {
+      ActuatorPoint p = actuator(a, m, keep_series ? &out.series : nullptr);
+      if (o_.finite_difference_checks && out.step_problem.empty()) {
+        const MetricSummary<double> base = summaryAt(emlas_[a], loads_, a, m, o_);
+        const MetricSummary<double> step =
+            summaryAt(emlas_[a], loads_, a, m + o_.paper_step_kg, o_);
+        p.paper_per_kg = difference(asScalars(step), asScalars(base), (m + o_.paper_step_kg) - m);
         // A representable step can still be lost in the metrics' rounding: psi(m + dm) ==
         // psi(m) although dpsi/dm != 0. Undefined then, not a silent zero.
         if (lostInRounding(p.paper_per_kg, p.exact_per_kg)) {
-          p.paper_per_kg = Scalars{nan, nan, nan, nan, nan, nan, nan};
-          if (!warned_rounding) {
-            char buf[320];
-            std::snprintf(buf, sizeof buf,
-                          "finite-difference step %.3g kg at payload %.6g kg is representable but "
-                          "below the rounding of the metrics (psi(m + dm) == psi(m) while dpsi/dm "
-                          "!= 0); the forward difference is reported as undefined. Use the exact "
-                          "(dual-number) derivative instead",
-                          o.paper_step_kg, m);
-            result.warnings.push_back(buf);
-            warned_rounding = true;
-          }
+          p.paper_per_kg = kUndefined;
+          out.step_lost_in_rounding = true;
         }
-      } else {
-        p.paper_per_kg = Scalars{nan, nan, nan, nan, nan, nan, nan};
       }
-      p.switching_samples = switchingSamples(up, down);
-      p.smooth = p.switching_samples == 0 &&
-                 up.summary.peak_force_sample == down.summary.peak_force_sample;
-      std::vector<emla::EmlaSample<double>> plain(exact.emla.size());
-      for (std::size_t k = 0; k < plain.size(); ++k) plain[k] = valueOf(exact.emla[k]);
-      p.envelope = emla::envelopeUse(emlas[a], plain);
-      std::vector<double> force(loads.samples());
-      for (std::size_t k = 0; k < force.size(); ++k)
-        force[k] = loads.f0_N[a][k] + m * loads.f1_N_kg[a][k];
-      const MapEnergies me = mapEnergies(maps[a], force, loads.speed_m_s[a], loads.dt_s,
-                                         o.emla.regeneration_to_battery);
-      p.energy_paper_eta_map_J = me.paper_J;
-      p.energy_power_map_J = me.power_map_J;
-      point.machine_energy_J += p.value.energy_J;
-      point.machine_energy_per_kg += p.exact_per_kg.energy_J;
-      point.actuators.push_back(p);
-      if (keep_series) {
-        SeriesActuator s;
-        for (std::size_t k = 0; k < exact.metrics.size(); k += stride) {
-          s.value.push_back(valueOf(exact.metrics[k]));
-          s.per_kg.push_back(derivativeOf(exact.metrics[k]));
-          s.differentiable.push_back(sameBranch(up, down, k));
-          s.emla.push_back(plain[k]);
-        }
-        series.actuators.push_back(std::move(s));
+      out.point.machine_energy_J += p.value.energy_J;
+      out.point.machine_energy_per_kg += p.exact_per_kg.energy_J;
+      out.point.actuators.push_back(p);
+    }
+    if (keep_series)
+      for (std::size_t k = 0; k < loads_.samples(); k += stride_)
+        out.series.t_s.push_back(static_cast<double>(k) * loads_.dt_s);
+    return out;
+  }
+
+ private:
+  // One actuator: the exact (dual) run streamed in lockstep with the two central-difference
+  // runs, so that branch switches are seen sample by sample without storing any series.
+  ActuatorPoint actuator(std::size_t a, double m, SeriesPoint* series) const {
+    const emla::EmlaParams& params = emlas_[a];
+    const bool checks = o_.finite_difference_checks;
+    const double h = centralDifferenceStep_kg(m), low = std::max(m - h, 0.0);
+    ActuatorStream<Dual> exact(params, loads_, a, seededPayload<Dual>(m), o_.emla, o_.metrics);
+    std::optional<ActuatorStream<double>> up, down;
+    if (checks) {
+      up.emplace(params, loads_, a, m + h, o_.emla, o_.metrics);
+      down.emplace(params, loads_, a, low, o_.emla, o_.metrics);
+    }
+    emla::EnvelopeAccumulator envelope;
+    MapEnergyAccumulator map_energy(maps_[a], o_.emla.regeneration_to_battery);
+    SeriesActuator kept;
+    ActuatorPoint p;
+    const std::size_t n = loads_.samples();
+    const double dt = loads_.dt_s;
+    while (exact.next()) {
+      const std::size_t k = exact.sample();
+      bool same = true;
+      if (checks) {
+        up->next();
+        down->next();
+        same = sameBranch(*up, *down);
+        p.switching_samples += !same;
+      }
+      envelope.add(exact.emla());
+      const double weight = (k == 0 || k + 1 == n) ? 0.5 * dt : dt;  // trapezoidal
+      map_energy.add(weight, exact.metric().force_N.value(), loads_.speed_m_s[a][k]);
+      if (series && k % stride_ == 0) {
+        kept.value.push_back(valueOf(exact.metric()));
+        kept.per_kg.push_back(derivativeOf(exact.metric()));
+        kept.differentiable.push_back(same);
+        kept.emla.push_back(valueOf(exact.emla()));
       }
     }
-    if (keep_series) {
-      for (std::size_t k = 0; k < loads.samples(); k += stride)
-        series.t_s.push_back(static_cast<double>(k) * loads.dt_s);
-      result.series.push_back(std::move(series));
+    const MetricSummary<Dual> summary = exact.summary();
+    p.value = values(summary);
+    p.exact_per_kg = derivatives(summary);
+    p.central_per_kg = kUndefined;
+    p.paper_per_kg = kUndefined;
+    if (checks) {
+      const MetricSummary<double> su = up->summary(), sd = down->summary();
+      p.central_per_kg = difference(asScalars(su), asScalars(sd), m + h - low);
+      p.checked = true;
+      p.smooth = p.switching_samples == 0 && su.peak_force_sample == sd.peak_force_sample;
     }
-    result.points.push_back(std::move(point));
-    if (progress) progress(i + 1, o.payloads_kg.size());
+    p.envelope = envelope.use(params);
+    p.energy_paper_eta_map_J = map_energy.energies().paper_J;
+    p.energy_power_map_J = map_energy.energies().power_map_J;
+    if (series) series->actuators.push_back(std::move(kept));
+    return p;
+  }
+
+  const std::vector<emla::EmlaParams>& emlas_;
+  const AffineLoads& loads_;
+  const SweepOptions& o_;
+  std::vector<PowerMap> maps_;
+  std::size_t stride_ = 1;
+};
+
+std::string roundingWarning(double step_kg, double m) {
+  char buf[320];
+  std::snprintf(buf, sizeof buf,
+                "finite-difference step %.3g kg at payload %.6g kg is representable but below "
+                "the rounding of the metrics (psi(m + dm) == psi(m) while dpsi/dm != 0); the "
+                "forward difference is reported as undefined. Use the exact (dual-number) "
+                "derivative instead",
+                step_kg, m);
+  return buf;
+}
+
+}  // namespace
+
+SweepResult runSweep(const std::vector<emla::EmlaParams>& emlas, const AffineLoads& loads,
+                     const SweepOptions& o,
+                     const std::function<void(std::size_t, std::size_t)>& progress) {
+  const std::size_t n = o.payloads_kg.size();
+  SweepResult result;
+  if (n == 0) return result;
+  const PayloadEvaluator evaluator(emlas, loads, o);
+  std::vector<PayloadOutcome> outcomes(n);
+  std::atomic<std::size_t> next{0}, done{0};
+  std::atomic<bool> cancel{false};
+  const auto work = [&](bool report) {
+    for (std::size_t i; !cancel && (i = next++) < n;) {
+      const double m = o.payloads_kg[i];
+      const bool keep = std::find(o.series_payloads_kg.begin(), o.series_payloads_kg.end(), m) !=
+                        o.series_payloads_kg.end();
+      outcomes[i] = evaluator.evaluate(m, keep);
+      const std::size_t finished = ++done;
+      if (report && progress) progress(finished, n);
+    }
+  };
+  const std::size_t extra =
+      std::min<std::size_t>(static_cast<std::size_t>(std::max(o.threads, 1)) - 1, n - 1);
+  std::vector<std::exception_ptr> errors(extra + 1);
+  const auto guarded = [&](std::size_t t) {
+    try {
+      work(t == 0);
+    } catch (...) {
+      errors[t] = std::current_exception();
+      cancel = true;
+    }
+  };
+  std::vector<std::thread> workers;
+  for (std::size_t t = 1; t <= extra; ++t) workers.emplace_back(guarded, t);
+  guarded(0);
+  for (std::thread& w : workers) w.join();
+  for (const std::exception_ptr& e : errors)
+    if (e) std::rethrow_exception(e);
+  if (progress && done == n) progress(n, n);
+  // Gathered in grid order, so that the result does not depend on the thread count.
+  bool warned_step = false, warned_rounding = false;
+  for (std::size_t i = 0; i < n; ++i) {
+    PayloadOutcome& r = outcomes[i];
+    if (!r.step_problem.empty() && !warned_step) {
+      result.warnings.push_back(r.step_problem + " (this payload and every larger one)");
+      warned_step = true;
+    }
+    if (r.step_lost_in_rounding && !warned_rounding) {
+      result.warnings.push_back(roundingWarning(o.paper_step_kg, r.point.payload_kg));
+      warned_rounding = true;
+    }
+    if (!r.series.actuators.empty()) result.series.push_back(std::move(r.series));
+    result.points.push_back(std::move(r.point));
   }
   return result;
 }

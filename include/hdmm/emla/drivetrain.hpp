@@ -58,9 +58,22 @@ struct EmlaSample {
   S storedRate_W() const { return kinetic_rate_W + magnetic_rate_W + elastic_rate_W; }
 };
 
+// Constants of the hot loop, derived once from the parameters (the series compliance and the
+// voltage limit would otherwise cost divisions and a square root per sample).
+struct DrivetrainConstants {
+  explicit DrivetrainConstants(const EmlaParams& p);
+  double compliance_m_N;   // 1 / c_eq
+  double voltage_limit_V;  // V_dc / sqrt(3)
+};
+
 // Mechanical chain and current references of one sample (no di/dt yet).
 template <class S>
-EmlaSample<S> mechanicalSide(const EmlaParams& p, const LoadPoint<S>& load);
+EmlaSample<S> mechanicalSide(const EmlaParams& p, const DrivetrainConstants& constants,
+                             const LoadPoint<S>& load);
+template <class S>
+EmlaSample<S> mechanicalSide(const EmlaParams& p, const LoadPoint<S>& load) {
+  return mechanicalSide(p, DrivetrainConstants(p), load);
+}
 // Voltages, electrical powers and losses, given the current derivatives.
 template <class S>
 void electricalSide(const EmlaParams& p, const EvaluationOptions& o, const S& did_dt,
@@ -71,7 +84,28 @@ template <class S>
 EmlaSample<S> steadyState(const EmlaParams& p, const S& force_N, const S& speed_m_s,
                           const EvaluationOptions& o = {});
 
-// A sampled duty cycle at a uniform step: fdot, fddot and di/dt by central differences.
+// Derivative of a series sampled at a uniform step dt: central differences inside, one-sided
+// at the ends. The streaming evaluators use the same two formulas sample by sample.
+template <class S>
+S centralRate(const S& before, const S& after, double dt) {
+  return (after - before) / (2 * dt);
+}
+template <class S>
+S oneSidedRate(const S& first, const S& second, double dt) {
+  return (second - first) / dt;
+}
+template <class S>
+std::vector<S> sampledRate(const std::vector<S>& x, double dt) {
+  const std::size_t n = x.size();
+  std::vector<S> d(n, S(0));
+  if (n < 2) return d;
+  for (std::size_t k = 1; k + 1 < n; ++k) d[k] = centralRate(x[k - 1], x[k + 1], dt);
+  d[0] = oneSidedRate(x[0], x[1], dt);
+  d[n - 1] = oneSidedRate(x[n - 2], x[n - 1], dt);
+  return d;
+}
+
+// A sampled duty cycle at a uniform step: fdot, fddot and di/dt by sampledRate.
 template <class S>
 std::vector<EmlaSample<S>> evaluateSeries(const EmlaParams& p, const EvaluationOptions& o,
                                           double dt_s, const std::vector<S>& force_N,
@@ -79,3 +113,5 @@ std::vector<EmlaSample<S>> evaluateSeries(const EmlaParams& p, const EvaluationO
                                           const std::vector<S>& accel_m_s2);
 
 }  // namespace hdmm::emla
+
+#include "hdmm/emla/drivetrain.hxx"

@@ -20,6 +20,23 @@ struct EnvelopeUse {
   bool insidePeak() const { return samples_outside_peak == 0; }
 };
 
+// Accumulated sample by sample (streaming); envelopeUse() of a stored series uses it too.
+class EnvelopeAccumulator {
+ public:
+  void add(const EmlaSample<double>& s);
+  template <class S>
+  void add(const EmlaSample<S>& s) {
+    add(s.current_A.value(), s.voltage_V.value(), s.motor_speed_rad_s.value(), s.flags);
+  }
+  EnvelopeUse use(const EmlaParams& p) const;
+
+ private:
+  void add(double current_A, double voltage_V, double motor_speed_rad_s, unsigned flags);
+  EnvelopeUse u_;
+  double sum_i2_ = 0;
+  std::size_t samples_ = 0;
+};
+
 EnvelopeUse envelopeUse(const EmlaParams& p, const std::vector<EmlaSample<double>>& series);
 
 }  // namespace hdmm::emla

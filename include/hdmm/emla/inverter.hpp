@@ -19,3 +19,5 @@ template <class S>
 InverterLoss<S> inverterLoss(const InverterParams& p, double dc_bus_V, const S& current_peak_A);
 
 }  // namespace hdmm::emla
+
+#include "hdmm/emla/inverter.hxx"

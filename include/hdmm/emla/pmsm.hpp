@@ -44,3 +44,5 @@ double mtpaDirectCurrent(const MotorParams& m, double current_magnitude_A);
 double noLoadSpeedLimit_rad_s(const MotorParams& m, double v_max);
 
 }  // namespace hdmm::emla
+
+#include "hdmm/emla/pmsm.hxx"

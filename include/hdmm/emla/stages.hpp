@@ -37,3 +37,5 @@ template <class S>
 StageFlow<S> screwStage(const ScrewParams& p, const Shaft<S>& out);
 
 }  // namespace hdmm::emla
+
+#include "hdmm/emla/stages.hxx"

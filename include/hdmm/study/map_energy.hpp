@@ -14,7 +14,7 @@
 namespace hdmm::study {
 
 struct PowerMap {
-  std::vector<double> speed_m_s, force_N;      // ascending grids
+  std::vector<double> speed_m_s, force_N;      // ascending, uniform grids
   std::vector<double> dc_power_W, efficiency;  // row-major [force][speed]; NaN: undefined
   double dcPower(double f, double v) const;    // bilinear; clamped to the grid
   double dcEfficiency(double f, double v) const;
@@ -26,6 +26,20 @@ PowerMap buildPowerMap(const emla::EmlaParams& p, double max_speed_m_s, double m
 struct MapEnergies {
   double paper_J = 0;      // dt sum P / eta (or P eta), eta interpolated
   double power_map_J = 0;  // dt sum P_dc(f, v) interpolated
+};
+
+// Accumulated sample by sample; weight_s is the sample's quadrature weight (trapezoidal).
+class MapEnergyAccumulator {
+ public:
+  MapEnergyAccumulator(const PowerMap& map, bool regeneration_to_battery)
+      : map_(&map), regen_(regeneration_to_battery) {}
+  void add(double weight_s, double force_N, double speed_m_s);
+  const MapEnergies& energies() const { return e_; }
+
+ private:
+  const PowerMap* map_;
+  bool regen_;
+  MapEnergies e_;
 };
 
 MapEnergies mapEnergies(const PowerMap& map, const std::vector<double>& force_N,

@@ -40,6 +40,28 @@ struct MetricOptions {
   double efficiency_threshold_fraction = 0.02;
 };
 
+// The efficiency threshold of a cycle whose peak |P_load| is peak_load_power_W.
+double efficiencyThreshold_W(const MetricOptions& options, double peak_load_power_W);
+
+// The metrics of one sample from its EMLA sample; `previous` is the sample before (for the
+// cumulative energy, trapezoidal rule), null at the first.
+template <class S>
+MetricSample<S> metricSample(const emla::EmlaSample<S>& emla, const S& force_N, double speed_m_s,
+                             double threshold_W, double dt_s, const MetricSample<S>* previous);
+
+// The summary, accumulated sample by sample (streaming: O(1) memory per cycle).
+template <class S>
+class SummaryAccumulator {
+ public:
+  void add(const MetricSample<S>& m, unsigned emla_flags, double speed_m_s);
+  MetricSummary<S> summary() const;
+
+ private:
+  MetricSummary<S> s_;
+  S sum_f2_ = S(0), weighted_ = S(0), weight_ = S(0);
+  std::size_t samples_ = 0, outside_ = 0;
+};
+
 template <class S>
 std::vector<MetricSample<S>> metricSeries(const std::vector<emla::EmlaSample<S>>& emla,
                                           const std::vector<S>& force_N,

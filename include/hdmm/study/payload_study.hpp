@@ -1,27 +1,16 @@
 #pragma once
-// The study of one duty cycle across payloads. The motion does not depend on the payload and
-// the actuator force is affine in it, f(m) = f0 + m f1 (the dynamics are linear in the
-// payload mass), so the kinematics and both force components are computed once; each payload
+// The study of one duty cycle across payloads. The fast path (affine_loads.hpp,
+// actuator_stream.hpp) computes the kinematics and both force components once; each payload
 // then costs only the EMLA chain and the metrics. With m a dual number seeded with dm = 1,
-// every metric carries its exact derivative d/dm_TCP.
+// every metric carries its exact derivative d/dm_TCP. The direct route, a full RNEA at each
+// payload and the EMLA on the stored series, is kept as the reference the fast path is
+// tested against.
 #include <string>
 #include <vector>
 
-#include "hdmm/emla/drivetrain.hpp"
-#include "hdmm/kinematics/inverse_differential_kinematics.hpp"
-#include "hdmm/study/metrics.hpp"
+#include "hdmm/study/actuator_stream.hpp"
 
 namespace hdmm::study {
-
-struct AffineLoads {
-  // [actuator][sample]
-  std::vector<std::vector<double>> f0_N, f1_N_kg, speed_m_s, accel_m_s2;
-  double dt_s = 0;
-  std::size_t samples() const { return f0_N.empty() ? 0 : f0_N.front().size(); }
-};
-
-// One dual-number RNEA pass per sample gives f0 (value at m = 0) and f1 = df/dm.
-AffineLoads affineLoads(const Model& model, const IkResult& motion);
 
 template <class S>
 struct ActuatorRun {
@@ -30,6 +19,7 @@ struct ActuatorRun {
   MetricSummary<S> summary;
 };
 
+// The fast path with every sample kept.
 template <class S>
 ActuatorRun<S> runActuator(const emla::EmlaParams& params, const AffineLoads& loads,
                            std::size_t actuator, const S& payload_kg,
@@ -42,6 +32,15 @@ ActuatorRun<Dual> runActuatorWithSensitivity(const emla::EmlaParams& params,
                                              double payload_kg,
                                              const emla::EvaluationOptions& emla_options = {},
                                              const MetricOptions& metric_options = {});
+
+// The direct route: RNEA at the payload for every sample, then the EMLA on the stored series
+// (emla::evaluateSeries, metricSeries, summarize), for every actuator.
+template <class S>
+std::vector<ActuatorRun<S>> runActuatorsDirect(const Model& model, const IkResult& motion,
+                                               const std::vector<emla::EmlaParams>& emlas,
+                                               const S& payload_kg,
+                                               const emla::EvaluationOptions& emla_options = {},
+                                               const MetricOptions& metric_options = {});
 
 // The paper's forward difference (PD_formula) with a user step: empty message when the step
 // is resolvable at this payload in double precision, else a one-line explanation (the step is

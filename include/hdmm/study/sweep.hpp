@@ -20,6 +20,10 @@ struct SweepOptions {
   emla::EvaluationOptions emla;
   MetricOptions metrics;
   int map_speed_points = 101, map_force_points = 201;  // grids of the map energies
+  // Cross-check the exact derivatives by central differences (two more evaluations per
+  // payload) and the paper's forward difference; off: those columns are undefined.
+  bool finite_difference_checks = true;
+  int threads = 1;  // payloads are shared out; results do not depend on the count
 };
 
 // Summary scalars of one actuator at one payload, as values and per-kg derivatives.
@@ -33,6 +37,7 @@ struct ActuatorPoint {
   Scalars exact_per_kg;    // d/dm by dual numbers
   Scalars central_per_kg;  // central difference with the automatic step
   Scalars paper_per_kg;    // the paper's forward difference; NaN where the step is lost
+  bool checked = false;    // the finite-difference checks ran (smooth is known)
   bool smooth = true;      // no sample switches branch within the central step
   std::size_t switching_samples = 0;
   emla::EnvelopeUse envelope;
@@ -65,7 +70,10 @@ struct SweepResult {
   std::vector<std::string> warnings;  // one line each
 };
 
-// progress(i, n) is called after each payload (for a progress indicator); may be empty.
+// Payloads are evaluated independently (streamed: O(1) memory each unless their series are
+// kept), on options.threads threads; the result is the same, bit for bit, for any count.
+// progress(i, n) is called on the calling thread after its payloads, with i payloads done
+// (for a progress indicator; it may throw to cancel the sweep); may be empty.
 SweepResult runSweep(const std::vector<emla::EmlaParams>& emlas, const AffineLoads& loads,
                      const SweepOptions& options,
                      const std::function<void(std::size_t, std::size_t)>& progress = {});

@@ -1,10 +1,12 @@
-#include "hdmm/emla/stages.hpp"
+// Definitions of the templates declared in stages.hpp (included from it), in
+// the header so that the hot loops inline the whole chain.
+#pragma once
 
 #include <cmath>
 #include <numbers>
 
 namespace hdmm::emla {
-namespace {
+namespace detail {
 
 // Torque at the input of an ideal ratio N that transmits tau_out at omega_out, with the
 // direction-dependent efficiency. Holding (no motion) takes the smaller, back-driving torque.
@@ -16,18 +18,18 @@ S transmittedTorque(double N, double eta_f, double eta_b, const S& tau_out, cons
   if (!backdriven) return tau_out / (N * eta_f);
   self_locked = eta_b <= 0 && p < 0;
   if (p == 0) return tau_out * (eta_b > 0 ? eta_b : 0.0) / N;
-  return tau_out * eta_b / N;
+  return tau_out * (eta_b / N);
 }
 
-}  // namespace
+}  // namespace detail
 
 template <class S>
 StageFlow<S> gearStage(const GearParams& g, const Shaft<S>& out) {
   StageFlow<S> f;
   f.in.speed = out.speed * g.ratio;
   f.in.accel = out.accel * g.ratio;
-  const S tau_tr = transmittedTorque(g.ratio, g.efficiency_forward, g.efficiency_backward,
-                                     out.torque, out.speed, f.backdriven, f.self_locked);
+  const S tau_tr = detail::transmittedTorque(g.ratio, g.efficiency_forward, g.efficiency_backward,
+                                             out.torque, out.speed, f.backdriven, f.self_locked);
   f.in.torque = tau_tr + g.inertia_kg_m2 * f.in.accel + g.viscous_N_m_s_rad * f.in.speed;
   f.power_out = out.torque * out.speed;
   f.power_in = f.in.torque * f.in.speed;
@@ -45,8 +47,8 @@ StageFlow<S> screwStage(const ScrewParams& s, const Shaft<S>& out) {
   const S nut_force = out.torque + s.translating_mass_kg * out.accel + s.viscous_N_s_m * out.speed;
   f.in.speed = out.speed * alpha;
   f.in.accel = out.accel * alpha;
-  const S tau_tr = transmittedTorque(alpha, s.efficiency_forward, s.efficiency_backward, nut_force,
-                                     out.speed, f.backdriven, f.self_locked);
+  const S tau_tr = detail::transmittedTorque(alpha, s.efficiency_forward, s.efficiency_backward,
+                                             nut_force, out.speed, f.backdriven, f.self_locked);
   f.in.torque = tau_tr + s.inertia_kg_m2 * f.in.accel;
   f.power_out = out.torque * out.speed;
   f.power_in = f.in.torque * f.in.speed;
@@ -56,10 +58,5 @@ StageFlow<S> screwStage(const ScrewParams& s, const Shaft<S>& out) {
       s.translating_mass_kg * out.speed * out.accel + s.inertia_kg_m2 * f.in.speed * f.in.accel;
   return f;
 }
-
-template StageFlow<double> gearStage(const GearParams&, const Shaft<double>&);
-template StageFlow<Dual> gearStage(const GearParams&, const Shaft<Dual>&);
-template StageFlow<double> screwStage(const ScrewParams&, const Shaft<double>&);
-template StageFlow<Dual> screwStage(const ScrewParams&, const Shaft<Dual>&);
 
 }  // namespace hdmm::emla

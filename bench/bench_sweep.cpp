@@ -1,0 +1,110 @@
+// The study's costs on the reference duty (8 pi s at 1 kHz, three EMLAs): one EMLA sample,
+// one whole trajectory at one payload with exact sensitivities, and the payload sweeps
+// (21 and 201 payloads, summary metrics with exact derivatives, no file output) on 1 and 2
+// threads. Peak heap use is reported for the sweeps (counters), to show that summary-only
+// payloads cost O(1) memory each.
+#include <benchmark/benchmark.h>
+
+#include "hdmm/io/study_config.hpp"
+#include "hdmm/study/sweep.hpp"
+#include "support/heap_counter.hpp"
+
+namespace {
+
+const std::string kConfig = std::string(HDMM_CONFIG_DIR) + "/xs031.yaml";
+
+struct Study {
+  hdmm::io::StudyInputs in = hdmm::io::loadStudy(kConfig, {.trajectory = true, .emla = true});
+  hdmm::IkResult motion = hdmm::solveInverseKinematics(in.model, *in.trajectory, in.ik);
+  hdmm::study::AffineLoads loads = hdmm::study::affineLoads(in.model, motion);
+};
+
+const Study& study() {
+  static const Study s;
+  return s;
+}
+
+hdmm::study::SweepOptions sweepOptions(int payloads, int threads, bool checks) {
+  hdmm::study::SweepOptions o = study().in.sweep;
+  o.payloads_kg.clear();
+  for (int i = 0; i < payloads; ++i) o.payloads_kg.push_back(200.0 * i / (payloads - 1));
+  o.series_payloads_kg = {};
+  o.threads = threads;
+  o.finite_difference_checks = checks;
+  return o;
+}
+
+// Affine loads: kinematics and both force components, once per time step.
+void BM_AffineLoads(benchmark::State& state) {
+  const Study& s = study();
+  for (auto _ : state) {
+    hdmm::study::AffineLoads l = hdmm::study::affineLoads(s.in.model, s.motion);
+    benchmark::DoNotOptimize(l.f0_N.data());
+  }
+  state.SetItemsProcessed(state.iterations() * static_cast<int64_t>(s.loads.samples()));
+}
+BENCHMARK(BM_AffineLoads)->Unit(benchmark::kMillisecond);
+
+// One EMLA sample (mechanical and electrical side) in double and with the exact derivative.
+template <class S>
+void BM_EmlaSample(benchmark::State& state) {
+  const Study& s = study();
+  const hdmm::emla::EmlaParams& p = s.in.emlas[0];
+  const hdmm::study::AffineLoads& L = s.loads;
+  const S m = hdmm::study::seededPayload<S>(200.0);
+  std::size_t k = 0;
+  for (auto _ : state) {
+    const std::size_t i = k++ % L.samples();
+    const hdmm::emla::LoadPoint<S> load = hdmm::study::loadPoint(L, 0, i, m);
+    hdmm::emla::EmlaSample<S> e = hdmm::emla::mechanicalSide(p, load);
+    hdmm::emla::electricalSide(p, s.in.sweep.emla, S(1.0), S(-1.0), e);
+    benchmark::DoNotOptimize(e);
+  }
+}
+BENCHMARK(BM_EmlaSample<double>);
+BENCHMARK(BM_EmlaSample<hdmm::Dual>);
+
+// One whole trajectory at 200 kg: every sample of the three EMLAs and their metrics, with
+// exact sensitivities (dual numbers), streamed (no time series kept).
+void BM_TrajectoryWithSensitivities(benchmark::State& state) {
+  const Study& s = study();
+  for (auto _ : state)
+    for (std::size_t a = 0; a < s.in.emlas.size(); ++a) {
+      hdmm::study::ActuatorStream<hdmm::Dual> run(s.in.emlas[a], s.loads, a,
+                                                  hdmm::study::seededPayload<hdmm::Dual>(200.0),
+                                                  s.in.sweep.emla, s.in.sweep.metrics);
+      while (run.next()) {
+      }
+      benchmark::DoNotOptimize(run.summary());
+    }
+  state.SetItemsProcessed(state.iterations() * static_cast<int64_t>(s.loads.samples()));
+}
+BENCHMARK(BM_TrajectoryWithSensitivities)->Unit(benchmark::kMillisecond);
+
+// Args: payloads, threads, finite-difference checks (0: exact derivatives only).
+void BM_Sweep(benchmark::State& state) {
+  const Study& s = study();
+  const hdmm::study::SweepOptions o = sweepOptions(
+      static_cast<int>(state.range(0)), static_cast<int>(state.range(1)), state.range(2) != 0);
+  hdmm::bench::HeapCounter heap;
+  for (auto _ : state) {
+    hdmm::study::SweepResult r = hdmm::study::runSweep(s.in.emlas, s.loads, o);
+    benchmark::DoNotOptimize(r.points.data());
+  }
+  state.counters["peak_heap_MB"] = heap.peakMegabytes();
+  state.counters["payloads_per_s"] = benchmark::Counter(
+      static_cast<double>(state.iterations() * state.range(0)), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_Sweep)
+    ->ArgNames({"payloads", "threads", "fd_checks"})
+    ->Args({21, 1, 0})
+    ->Args({21, 1, 1})
+    ->Args({201, 1, 0})
+    ->Args({201, 1, 1})
+    ->Args({201, 2, 0})
+    ->Args({201, 2, 1})
+    ->Args({2001, 1, 0})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+
+}  // namespace
