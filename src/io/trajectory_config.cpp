@@ -52,7 +52,7 @@ std::unique_ptr<Trajectory> loadSpiral(const YamlReader& node) {
   p.start_angle_rad = node.number("start_angle_rad", 0.0);
   p.smooth_ramp_s = node.nonNegative("smooth_ramp_s", 0.0);
   if (p.smooth_ramp_s > 0.5 * p.duration_s)
-    node.fail("smooth_ramp_s", "a number <= duration_s/2 = " + show(0.5 * p.duration_s));
+    node.fail("smooth_ramp_s", "a number <= duration_s/2 = " + show(0.5 * p.duration_s) + " s");
   return std::make_unique<SpiralTrajectory>(p);
 }
 

@@ -1,80 +1,292 @@
 #include "hdmm/io/yaml_reader.hpp"
 
 #include <algorithm>
+#include <cctype>
+#include <cerrno>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <fstream>
+#include <map>
 #include <sstream>
+#include <utility>
 
 namespace hdmm::io {
 namespace {
 
-std::string render(const YAML::Node& n) {
+constexpr std::size_t kMaxShown = 60;  // characters of a value shown in a message
+constexpr int kMaxDepth = 64;          // nesting of mappings and sequences
+
+// Length of the valid UTF-8 sequence at s[i], or 0 if the byte there does not start one.
+std::size_t utf8Length(const std::string& s, std::size_t i) {
+  const auto byte = [&](std::size_t k) { return static_cast<unsigned char>(s[k]); };
+  const unsigned char c = byte(i);
+  const std::size_t n = c >= 0xC2 && c <= 0xDF   ? 2
+                        : c >= 0xE0 && c <= 0xEF ? 3
+                        : c >= 0xF0 && c <= 0xF4 ? 4
+                                                 : 0;
+  if (n == 0 || i + n > s.size()) return 0;
+  for (std::size_t k = 1; k < n; ++k)
+    if (byte(i + k) < 0x80 || byte(i + k) > 0xBF) return 0;
+  return n;
+}
+
+// Messages are one line of text whatever the input holds: control characters and bytes that
+// are not UTF-8 are escaped.
+std::string escaped(const std::string& text) {
+  std::string out;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const unsigned char c = static_cast<unsigned char>(text[i]);
+    if (c == '\n') {
+      out += "\\n";
+    } else if (c == '\r') {
+      out += "\\r";
+    } else if (c == '\t') {
+      out += "\\t";
+    } else if (c >= 0x80 && utf8Length(text, i) > 0) {
+      const std::size_t n = utf8Length(text, i);
+      out += text.substr(i, n);
+      i += n - 1;
+    } else if (c < 0x20 || c >= 0x7f) {
+      char buf[8];
+      std::snprintf(buf, sizeof buf, "\\x%02x", c);
+      out += buf;
+    } else {
+      out += static_cast<char>(c);
+    }
+  }
+  return out;
+}
+
+[[noreturn]] void raise(const std::string& message) { throw ConfigError(escaped(message)); }
+
+std::string shortened(const std::string& text) {
+  const std::string e = escaped(text);
+  if (e.size() <= kMaxShown) return e;
+  std::size_t cut = kMaxShown - 3;  // not inside a UTF-8 sequence
+  while (cut > 0 && (static_cast<unsigned char>(e[cut]) & 0xC0) == 0x80) --cut;
+  return e.substr(0, cut) + "...";
+}
+
+bool quoted(const YAML::Node& n) {
+  return n.IsScalar() && (n.Tag() == "!" || n.Tag() == "tag:yaml.org,2002:str");
+}
+
+enum class Parsed { Ok, NotANumber, Quoted, NonFinite };
+
+// A plain scalar holding a finite number. "1e400" (out of range) counts as non-finite.
+Parsed toDouble(const YAML::Node& n, double& v) {
+  if (!n.IsScalar()) return Parsed::NotANumber;
+  const bool ok = YAML::convert<double>::decode(n, v);
+  if (quoted(n)) return ok ? Parsed::Quoted : Parsed::NotANumber;
+  if (ok) return std::isfinite(v) ? Parsed::Ok : Parsed::NonFinite;
+  const std::string& s = n.Scalar();
+  char* end = nullptr;
+  errno = 0;
+  const double x = std::strtod(s.c_str(), &end);
+  if (end != s.c_str() && *end == '\0' && (errno == ERANGE || !std::isfinite(x)) && std::abs(x) > 1)
+    return Parsed::NonFinite;
+  return Parsed::NotANumber;
+}
+
+std::string lower(std::string s) {
+  std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return std::tolower(c); });
+  return s;
+}
+
+// Optimal string alignment distance: insertions, deletions, substitutions, transpositions.
+std::size_t editDistance(const std::string& a, const std::string& b) {
+  std::vector<std::vector<std::size_t>> d(a.size() + 1, std::vector<std::size_t>(b.size() + 1));
+  for (std::size_t i = 0; i <= a.size(); ++i) d[i][0] = i;
+  for (std::size_t j = 0; j <= b.size(); ++j) d[0][j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i)
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      d[i][j] = std::min(
+          {d[i - 1][j] + 1, d[i][j - 1] + 1, d[i - 1][j - 1] + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1])
+        d[i][j] = std::min(d[i][j], d[i - 2][j - 2] + 1);
+    }
+  return d[a.size()][b.size()];
+}
+
+// Units of the naming rule of docs/config.md: a key ends in its unit. Longest suffix first.
+const std::vector<std::pair<std::string, std::string>>& unitSuffixes() {
+  static const std::vector<std::pair<std::string, std::string>> table = {
+      {"_N_m_s_rad", "N m s/rad"},
+      {"_W_s2_rad2", "W s^2/rad^2"},
+      {"_W_s_rad", "W s/rad"},
+      {"_N_m_rad", "N m/rad"},
+      {"_kg_m2", "kg m^2"},
+      {"_m_s2", "m/s^2"},
+      {"_rad_s", "rad/s"},
+      {"_N_s_m", "N s/m"},
+      {"_1_s2", "1/s^2"},
+      {"_1_s", "1/s"},
+      {"_rad", "rad"},
+      {"_ohm", "ohm"},
+      {"_Wb", "Wb"},
+      {"_hz", "Hz"},
+      {"_Hz", "Hz"},
+      {"_kg", "kg"},
+      {"_m", "m"},
+      {"_s", "s"},
+      {"_V", "V"},
+      {"_A", "A"},
+      {"_H", "H"},
+      {"_J", "J"},
+      {"_W", "W"},
+      {"_N", "N"},
+  };
+  return table;
+}
+
+std::string unitOfName(std::string name) {
+  if (const auto bracket = name.find('['); bracket != std::string::npos) name.resize(bracket);
+  if (name == "axial_stiffness_N_m") return "N/m";  // "_N_m" alone would be ambiguous
+  for (const auto& [suffix, unit] : unitSuffixes())
+    if (name.size() > suffix.size() &&
+        name.compare(name.size() - suffix.size(), suffix.size(), suffix) == 0)
+      return unit;
+  return "";
+}
+
+std::string whereIn(const std::string& file, const YAML::Node& n) {
+  const YAML::Mark m = n.Mark();
+  if (m.is_null()) return file;
+  return file + ":" + std::to_string(m.line + 1) + ":" + std::to_string(m.column + 1);
+}
+
+std::string joined(const std::string& path, const std::string& key) {
+  return path.empty() ? key : path + "." + key;
+}
+
+// yaml-cpp keeps the first of two equal keys and drops the second silently: rejected anywhere.
+void rejectDuplicateKeys(const YAML::Node& n, const std::string& file, const std::string& path,
+                         int depth) {
+  if (depth > kMaxDepth)
+    raise(whereIn(file, n) + ": " + (path.empty() ? "(root)" : path) +
+          ": got nesting deeper than " + std::to_string(kMaxDepth) + " levels, expected a config");
+  if (n.IsMap()) {
+    std::map<std::string, YAML::Mark> seen;
+    for (const auto& kv : n) {
+      const std::string key =
+          kv.first.IsScalar() ? kv.first.Scalar() : YamlReader::render(kv.first);
+      const auto [it, fresh] = seen.emplace(key, kv.first.Mark());
+      if (!fresh)
+        raise(whereIn(file, kv.first) + ": " + joined(path, key) + ": got duplicate key '" +
+              shortened(key) + "' (first at line " + std::to_string(it->second.line + 1) +
+              "), expected each key once");
+      rejectDuplicateKeys(kv.second, file, joined(path, key), depth + 1);
+    }
+  } else if (n.IsSequence()) {
+    for (std::size_t i = 0; i < n.size(); ++i)
+      rejectDuplicateKeys(n[i], file, path + "[" + std::to_string(i) + "]", depth + 1);
+  }
+}
+
+}  // namespace
+
+std::string YamlReader::render(const YAML::Node& n) {
   if (!n.IsDefined() || n.IsNull()) return "nothing";
-  if (n.IsScalar()) return "'" + n.Scalar() + "'";
+  if (n.IsScalar()) {
+    if (quoted(n)) return "\"" + shortened(n.Scalar()) + "\"";
+    return "'" + shortened(n.Scalar()) + "'";
+  }
   if (n.IsSequence()) return "a sequence of " + std::to_string(n.size());
   return "a mapping";
 }
 
-std::size_t editDistance(const std::string& a, const std::string& b) {
-  std::vector<std::size_t> row(b.size() + 1);
-  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
-  for (std::size_t i = 1; i <= a.size(); ++i) {
-    std::size_t diag = row[0];
-    row[0] = i;
-    for (std::size_t j = 1; j <= b.size(); ++j) {
-      const std::size_t up = row[j];
-      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + (a[i - 1] == b[j - 1] ? 0 : 1)});
-      diag = up;
+std::string YamlReader::nearest(const std::string& name, const std::vector<std::string>& known) {
+  const std::string n = lower(name);
+  std::string best;
+  std::size_t best_score = 1000;
+  const std::size_t limit = std::min<std::size_t>(3, std::max<std::size_t>(1, n.size() / 2));
+  for (const std::string& k : known) {
+    const std::string l = lower(k);
+    std::size_t d = editDistance(n, l);
+    if (d > limit) {
+      // A key written without its unit suffix, or with extra text: a prefix of 3 or more.
+      const bool prefix =
+          (n.size() >= 3 && l.rfind(n, 0) == 0) || (l.size() >= 3 && n.rfind(l, 0) == 0);
+      if (!prefix) continue;
+      d = limit + 1;
     }
+    // Equal distances: prefer an anagram (a transposed key: "zy" -> "yz").
+    std::string a = n, b = l;
+    std::sort(a.begin(), a.end());
+    std::sort(b.begin(), b.end());
+    const std::size_t score = 2 * d + (a == b ? 0 : 1);
+    if (score < best_score) best_score = score, best = k;
   }
-  return row[b.size()];
+  return best;
 }
-
-}  // namespace
 
 YamlReader::YamlReader(YAML::Node node, std::string file, std::string path)
     : node_(std::move(node)), file_(std::move(file)), path_(std::move(path)) {}
 
 YamlReader YamlReader::fromFile(const std::string& file) {
   std::ifstream in(file);
-  if (!in) throw ConfigError(file + ": cannot open the file, expected a readable YAML file");
+  if (!in) raise(file + ": cannot open the file, expected a readable YAML file");
   std::stringstream buffer;
   buffer << in.rdbuf();
+  if (in.bad()) raise(file + ": cannot read the file, expected a readable YAML file");
   return fromString(buffer.str(), file);
 }
 
 YamlReader YamlReader::fromString(const std::string& text, const std::string& name) {
+  std::vector<YAML::Node> docs;
   try {
-    YAML::Node root = YAML::Load(text);
-    if (!root.IsMap())
-      throw ConfigError(name + ": got " + render(root) + ", expected a YAML mapping");
-    return YamlReader(root, name, "");
+    docs = YAML::LoadAll(text);
   } catch (const YAML::Exception& e) {
-    throw ConfigError(name + ":" + std::to_string(e.mark.line + 1) + ":" +
-                      std::to_string(e.mark.column + 1) + ": YAML syntax error: " + e.msg);
+    raise(name + ":" + std::to_string(e.mark.line + 1) + ":" + std::to_string(e.mark.column + 1) +
+          ": YAML syntax error: " + e.msg);
   }
+  if (docs.empty() || (docs.size() == 1 && docs[0].IsNull()))
+    raise(name + ":1:1: (root): got an empty document, expected a YAML mapping");
+  const YAML::Node& root = docs[0];
+  if (!root.IsMap())
+    raise(whereIn(name, root) + ": (root): got " + render(root) + ", expected a YAML mapping");
+  for (std::size_t i = 1; i < docs.size(); ++i)
+    if (!docs[i].IsNull())
+      raise(whereIn(name, docs[i]) + ": (root): got YAML document " + std::to_string(i + 1) +
+            ", expected one document per file (a second '---' starts a new one)");
+  rejectDuplicateKeys(root, name, "", 0);
+  return YamlReader(root, name, "");
 }
 
-std::string YamlReader::where(const YAML::Node& n) const {
-  const YAML::Mark m = n.Mark();
-  if (m.is_null()) return file_;
-  return file_ + ":" + std::to_string(m.line + 1) + ":" + std::to_string(m.column + 1);
-}
+std::string YamlReader::where(const YAML::Node& n) const { return whereIn(file_, n); }
 
 std::string YamlReader::keyPath(const std::string& key) const {
   if (key.empty()) return path_.empty() ? "(root)" : path_;
   return path_.empty() ? key : path_ + "." + key;
 }
 
+std::string YamlReader::unitOf(const std::string& key) const {
+  std::string unit = key.empty() ? "" : unitOfName(key);
+  if (unit.empty()) unit = unitOfName(path_.substr(path_.rfind('.') + 1));
+  return unit;
+}
+
+std::string YamlReader::unitSuffix(const std::string& key) const {
+  const std::string unit = unitOf(key);
+  return unit.empty() ? "" : " " + unit;
+}
+
 void YamlReader::fail(const std::string& key, const std::string& expected) const {
   const YAML::Node n = node_.IsMap() ? node_[key] : YAML::Node();
-  const YAML::Node& at = (n.IsDefined() && !n.IsNull()) ? n : node_;
-  throw ConfigError(where(at) + ": " + keyPath(key) + ": got " + render(n) + ", expected " +
-                    expected);
+  YAML::Node at = node_;
+  if (n.IsDefined() && !n.IsNull()) {
+    at = n;
+  } else if (n.IsDefined() && node_.IsMap()) {
+    // Written with an empty value: point at the key itself.
+    for (const auto& kv : node_)
+      if (kv.first.IsScalar() && kv.first.Scalar() == key) at = kv.first;
+  }
+  raise(where(at) + ": " + keyPath(key) + ": got " + render(n) + ", expected " + expected);
 }
 
 void YamlReader::failHere(const std::string& got, const std::string& expected) const {
-  throw ConfigError(where(node_) + ": " + keyPath("") + ": got " + got + ", expected " + expected);
+  raise(where(node_) + ": " + keyPath("") + ": got " + got + ", expected " + expected);
 }
 
 bool YamlReader::has(const std::string& key) const {
@@ -83,8 +295,17 @@ bool YamlReader::has(const std::string& key) const {
 
 YAML::Node YamlReader::required(const std::string& key) const {
   if (!node_.IsMap()) failHere(render(node_), "a mapping with key '" + key + "'");
-  if (!has(key)) fail(key, "a value (required key is missing)");
+  if (!has(key)) {
+    if (node_[key].IsDefined()) fail(key, "a value (the key is written without one)");
+    fail(key, "a value (required key is missing)");
+  }
   return node_[key];
+}
+
+// An optional key written with no value ("mass_kg:") is a mistake, not a request for the default.
+void YamlReader::rejectEmpty(const std::string& key, const std::string& expected) const {
+  if (node_.IsMap() && node_[key].IsDefined() && node_[key].IsNull())
+    fail(key, expected + " (the key is written without a value; leave it out for the default)");
 }
 
 YamlReader YamlReader::child(const std::string& key) const {
@@ -112,33 +333,46 @@ std::vector<YamlReader> YamlReader::elements() const {
 
 double YamlReader::number(const std::string& key) const {
   const YAML::Node n = required(key);
+  const std::string unit = unitOf(key);
+  const std::string in = unit.empty() ? "" : " in " + unit;
   double v = 0.0;
-  if (!n.IsScalar() || !YAML::convert<double>::decode(n, v)) fail(key, "a number");
-  if (!std::isfinite(v)) fail(key, "a finite number");
-  return v;
+  switch (toDouble(n, v)) {
+    case Parsed::Ok:
+      return v;
+    case Parsed::Quoted:
+      fail(key, "a number" + in + ", written without quotes");
+    case Parsed::NonFinite:
+      fail(key, "a finite number" + in);
+    case Parsed::NotANumber:
+      break;
+  }
+  fail(key, "a number" + in);
 }
 
 double YamlReader::number(const std::string& key, double fallback) const {
+  rejectEmpty(key, "a number");
   return has(key) ? number(key) : fallback;
 }
 
 double YamlReader::positive(const std::string& key) const {
   const double v = number(key);
-  if (!(v > 0.0)) fail(key, "a number > 0");
+  if (!(v > 0.0)) fail(key, "a number > 0" + unitSuffix(key));
   return v;
 }
 
 double YamlReader::positive(const std::string& key, double fallback) const {
+  rejectEmpty(key, "a number > 0" + unitSuffix(key));
   return has(key) ? positive(key) : fallback;
 }
 
 double YamlReader::nonNegative(const std::string& key) const {
   const double v = number(key);
-  if (!(v >= 0.0)) fail(key, "a number >= 0");
+  if (!(v >= 0.0)) fail(key, "a number >= 0" + unitSuffix(key));
   return v;
 }
 
 double YamlReader::nonNegative(const std::string& key, double fallback) const {
+  rejectEmpty(key, "a number >= 0" + unitSuffix(key));
   return has(key) ? nonNegative(key) : fallback;
 }
 
@@ -149,6 +383,7 @@ std::string YamlReader::text(const std::string& key) const {
 }
 
 std::string YamlReader::text(const std::string& key, const std::string& fallback) const {
+  rejectEmpty(key, "a string");
   return has(key) ? text(key) : fallback;
 }
 
@@ -160,41 +395,53 @@ std::string YamlReader::choice(const std::string& key, std::initializer_list<con
     if (v == a) return v;
     list += (list.empty() ? "" : ", ") + std::string(a);
   }
-  fail(key, "one of: " + list);
+  std::vector<std::string> names(allowed.begin(), allowed.end());
+  const std::string best = v.empty() ? "" : nearest(v, names);
+  fail(key, "one of: " + list + (best.empty() ? "" : " (did you mean '" + best + "'?)"));
 }
 
 bool YamlReader::flag(const std::string& key, bool fallback) const {
+  rejectEmpty(key, "true or false");
   if (!has(key)) return fallback;
   bool v = false;
-  if (!node_[key].IsScalar() || !YAML::convert<bool>::decode(node_[key], v))
+  if (!node_[key].IsScalar() || quoted(node_[key]) || !YAML::convert<bool>::decode(node_[key], v))
     fail(key, "true or false");
   return v;
 }
 
 Eigen::Vector3d YamlReader::vector3(const std::string& key) const {
   const YAML::Node n = required(key);
+  const std::string unit = unitOf(key);
+  const std::string in = unit.empty() ? "" : " in " + unit;
   Eigen::Vector3d v;
-  if (!n.IsSequence() || n.size() != 3) fail(key, "a sequence of 3 numbers");
+  if (!n.IsSequence() || n.size() != 3) fail(key, "a sequence of 3 numbers" + in);
   for (int i = 0; i < 3; ++i) {
-    if (!n[i].IsScalar() || !YAML::convert<double>::decode(n[i], v[i]) || !std::isfinite(v[i]))
-      fail(key, "a sequence of 3 finite numbers");
+    if (toDouble(n[i], v[i]) != Parsed::Ok)
+      fail(key, "a sequence of 3 finite numbers" + in + " (element " + std::to_string(i + 1) +
+                    " is " + render(n[i]) + ")");
   }
   return v;
 }
 
 Eigen::Vector3d YamlReader::vector3(const std::string& key, const Eigen::Vector3d& fallback) const {
+  rejectEmpty(key, "a sequence of 3 numbers" + unitSuffix(key));
   return has(key) ? vector3(key) : fallback;
 }
 
 Eigen::Vector2d YamlReader::interval(const std::string& key) const {
   const YAML::Node n = required(key);
+  const std::string unit = unitOf(key);
+  const std::string in = unit.empty() ? "" : ", in " + unit;
   Eigen::Vector2d v;
-  if (!n.IsSequence() || n.size() != 2) fail(key, "[lower, upper]");
+  if (!n.IsSequence() || n.size() != 2) fail(key, "[lower, upper]" + in);
   for (int i = 0; i < 2; ++i) {
-    if (!n[i].IsScalar() || !YAML::convert<double>::decode(n[i], v[i]) || !std::isfinite(v[i]))
-      fail(key, "[lower, upper] with finite numbers");
+    if (toDouble(n[i], v[i]) != Parsed::Ok)
+      fail(key, "[lower, upper] with finite numbers" + in + " (" + (i == 0 ? "lower" : "upper") +
+                    " is " + render(n[i]) + ")");
   }
-  if (!(v[0] < v[1])) fail(key, "[lower, upper] with lower < upper");
+  if (!(v[0] < v[1]))
+    fail(key, "[lower, upper] with lower < upper" + in + " (lower " + n[0].Scalar() +
+                  " is not below upper " + n[1].Scalar() + ")");
   return v;
 }
 
@@ -205,36 +452,35 @@ Eigen::Matrix3d YamlReader::matrix3(const std::string& key) const {
   for (int r = 0; r < 3; ++r) {
     if (!n[r].IsSequence() || n[r].size() != 3) fail(key, "3 rows of 3 numbers");
     for (int c = 0; c < 3; ++c) {
-      if (!n[r][c].IsScalar() || !YAML::convert<double>::decode(n[r][c], m(r, c)) ||
-          !std::isfinite(m(r, c)))
-        fail(key, "3 rows of 3 finite numbers");
+      if (toDouble(n[r][c], m(r, c)) != Parsed::Ok)
+        fail(key, "3 rows of 3 finite numbers (row " + std::to_string(r + 1) + ", column " +
+                      std::to_string(c + 1) + " is " + render(n[r][c]) + ")");
     }
   }
   return m;
 }
 
 void YamlReader::expectKeys(std::initializer_list<const char*> known) const {
+  std::vector<std::string> names(known.begin(), known.end());
+  expectNames(names, "a known key");
+}
+
+void YamlReader::expectNames(const std::vector<std::string>& known, const std::string& what) const {
   if (!node_.IsMap()) failHere(render(node_), "a mapping");
-  std::vector<std::string> seen;
   for (const auto& kv : node_) {
-    const std::string key = kv.first.Scalar();
-    if (std::find(seen.begin(), seen.end(), key) != seen.end())
-      throw ConfigError(where(kv.first) + ": " + keyPath(key) + ": got duplicate key '" + key +
-                        "', expected each key once");
-    seen.push_back(key);
-    if (std::find_if(known.begin(), known.end(), [&](const char* k) { return key == k; }) !=
-        known.end())
-      continue;
-    std::string best;
-    std::size_t bestDistance = 4;
-    for (const char* k : known) {
-      const std::size_t d = editDistance(key, k);
-      if (d < bestDistance) bestDistance = d, best = k;
+    const std::string key = kv.first.IsScalar() ? kv.first.Scalar() : render(kv.first);
+    if (std::find(known.begin(), known.end(), key) != known.end()) continue;
+    const std::string best = nearest(key, known);
+    std::string expected = what;
+    if (!best.empty()) {
+      expected += " (did you mean '" + best + "'?)";
+    } else {
+      std::string list;
+      for (const std::string& k : known) list += (list.empty() ? "" : ", ") + k;
+      expected += " (one of: " + list + ")";
     }
-    std::string expected = "a known key";
-    if (!best.empty()) expected += " (did you mean '" + best + "'?)";
-    throw ConfigError(where(kv.first) + ": " + keyPath(key) + ": got unknown key '" + key +
-                      "', expected " + expected);
+    raise(where(kv.first) + ": " + keyPath(key) + ": got unknown key '" + shortened(key) +
+          "', expected " + expected);
   }
 }
 

@@ -1,1 +1,2 @@
 hdmm_add_test(test_machine_config test_machine_config.cpp)
+hdmm_add_test(test_yaml_reader test_yaml_reader.cpp)

@@ -1,6 +1,10 @@
 #pragma once
 // Typed access to a YAML mapping that reports bad input as one-line ConfigErrors naming the
-// file, line and column, the key path, the value found and what was expected.
+// file, line and column, the key path, the value found and what was expected (with the unit
+// that the key's name ends in, see unitOf).
+//
+// Loading rejects, before any section is read: YAML syntax errors, an empty file, a root that
+// is not a mapping, more than one document, and a key written twice in any mapping.
 #include <yaml-cpp/yaml.h>
 
 #include <Eigen/Core>
@@ -17,7 +21,8 @@ class YamlReader {
  public:
   YamlReader(YAML::Node node, std::string file, std::string path);
 
-  // Load a whole file; a missing file or a YAML syntax error becomes a ConfigError.
+  // Load a whole file; a missing file, a YAML syntax error, an empty file, several documents or
+  // a duplicate key becomes a ConfigError.
   static YamlReader fromFile(const std::string& file);
   static YamlReader fromString(const std::string& text, const std::string& name);
 
@@ -32,6 +37,8 @@ class YamlReader {
   std::vector<YamlReader> sequence(const std::string& key) const;  // key must be a sequence
   std::vector<YamlReader> elements() const;                        // this node is a sequence
 
+  // Numbers: a plain (unquoted) YAML scalar that is a finite number; a quoted string is rejected.
+  // With a fallback the key may be left out, but not written with an empty value.
   double number(const std::string& key) const;  // finite number, required
   double number(const std::string& key, double fallback) const;
   double positive(const std::string& key) const;
@@ -48,8 +55,21 @@ class YamlReader {
   Eigen::Vector2d interval(const std::string& key) const;  // [lower, upper], lower < upper
   Eigen::Matrix3d matrix3(const std::string& key) const;   // three rows of three numbers
 
-  // Rejects keys that are not in `known`, suggesting the nearest known key.
+  // Rejects keys that are not in `known`, suggesting the nearest known key (or listing them).
   void expectKeys(std::initializer_list<const char*> known) const;
+  // The same for a mapping keyed by names (of actuators, ...): `what` names the expected kind.
+  void expectNames(const std::vector<std::string>& known, const std::string& what) const;
+
+  // The unit of a value under `key` here, from the key's name (mass_kg: "kg", gravity_m_s2:
+  // "m/s^2", ...), else from the enclosing key (payload_grid_kg.from: "kg"); "" if none.
+  std::string unitOf(const std::string& key) const;
+  // " <unit>" for `key`, or "" when it has none: appended to an expected value.
+  std::string unitSuffix(const std::string& key) const;
+
+  // The nearest of `known` to `name` (edit distance, case-insensitive, or a prefix), or "".
+  static std::string nearest(const std::string& name, const std::vector<std::string>& known);
+  // A YAML value as shown in messages: 'text' (escaped, shortened), "a sequence of 3", ...
+  static std::string render(const YAML::Node& n);
 
   // "<file>:<line>:<col>: <path.key>: got <value>, expected <expected>"
   [[noreturn]] void fail(const std::string& key, const std::string& expected) const;
@@ -57,6 +77,7 @@ class YamlReader {
 
  private:
   YAML::Node required(const std::string& key) const;
+  void rejectEmpty(const std::string& key, const std::string& expected) const;
   std::string where(const YAML::Node& n) const;
   std::string keyPath(const std::string& key) const;
 
