@@ -1,9 +1,17 @@
 #include "hdmm/io/emla_config.hpp"
 
 #include <cmath>
+#include <sstream>
 
 namespace hdmm::io {
 namespace {
+
+std::string str(double v) {
+  std::ostringstream os;
+  os.precision(10);
+  os << v;
+  return os.str();
+}
 
 double efficiency(const YamlReader& r, const std::string& key, bool backward) {
   const double v = r.number(key);
@@ -31,7 +39,7 @@ emla::MotorParams readMotor(const YamlReader& r) {
   m.peak_current_A = r.positive("peak_current_A");
   if (m.peak_current_A < m.rated_current_A)
     r.fail("peak_current_A",
-           "a peak current >= rated_current_A (" + std::to_string(m.rated_current_A) + " A)");
+           "a peak current >= rated_current_A (" + str(m.rated_current_A) + " A)");
   m.max_speed_rad_s = r.positive("max_speed_rad_s");
   if (auto fe = r.optionalChild("iron_loss")) {
     fe->expectKeys({"hysteresis_W_s_rad", "eddy_W_s2_rad2"});
@@ -90,10 +98,11 @@ std::vector<emla::EmlaParams> loadEmlas(const YamlReader& config, const Model& m
   section.expectKeys({"dc_bus_voltage_V", "actuators"});
   const double vdc = section.positive("dc_bus_voltage_V");
   const YamlReader actuators = section.child("actuators");
-  if (!actuators.node().IsMap()) actuators.failHere("a value", "a mapping of actuator names");
-  for (const auto& kv : actuators.node())
-    if (model.actuatorIndex(kv.first.Scalar()) < 0)
-      actuators.fail(kv.first.Scalar(), "the name of an actuator of the machine");
+  if (!actuators.node().IsMap())
+    actuators.failHere(YamlReader::render(actuators.node()), "a mapping of actuator names");
+  std::vector<std::string> names;
+  for (const Actuator& a : model.actuators) names.push_back(a.name);
+  actuators.expectNames(names, "the name of an actuator of the machine");
   std::vector<emla::EmlaParams> out;
   for (const Actuator& a : model.actuators) {
     const YamlReader r = actuators.child(a.name);

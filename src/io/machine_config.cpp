@@ -2,6 +2,7 @@
 
 #include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <numbers>
@@ -67,8 +68,11 @@ SpatialInertia<double> readInertial(const YamlReader& r, const SE3d& X_body_fram
   if (p.minCoeff() <= 0)
     r.fail("inertia_kg_m2", "a positive definite tensor (smallest principal moment " +
                                 str(p.minCoeff()) + " kg m^2)");
+  // A rigid body's principal moments obey I1 + I2 >= I3 (eigenvalues sorted ascending).
   if (p[0] + p[1] < p[2] - tol)
-    r.fail("inertia_kg_m2", "principal moments that satisfy the triangle inequality");
+    r.fail("inertia_kg_m2", "principal moments that satisfy the triangle inequality " +
+                                std::string("I1 + I2 >= I3 (principal moments ") + str(p[0]) +
+                                ", " + str(p[1]) + ", " + str(p[2]) + " kg m^2)");
   return SpatialInertia<double>::fromMassComInertia(m, c, I).expressedIn(X_body_frame);
 }
 
@@ -159,6 +163,8 @@ class Builder {
     }
 
     const YamlReader joint = b.child("joint");
+    // Misspelt keys first (a misspelt "type" would read as missing).
+    joint.expectKeys({"type", "axis", "limits_rad", "limits_m"});
     const std::string type = joint.choice("type", {"fixed", "revolute", "prismatic"}, "");
     if (type == "fixed") joint.expectKeys({"type"});
     if (type == "revolute") joint.expectKeys({"type", "axis", "limits_rad"});
@@ -208,6 +214,9 @@ class Builder {
     // Actuator bodies come after every crane body, so parents keep lower indices.
     std::set<std::string> names;
     for (const YamlReader& a : nodes) {
+      // Misspelt keys first, against every key of either type; then the type's own keys.
+      a.expectKeys({"name", "type", "joint", "stroke_limits_m", "joint_offset_m", "base_pin",
+                    "end_pin", "pin_length_at_zero_stroke_m", "barrel", "rod"});
       Actuator act;
       act.name = a.text("name");
       if (!names.insert(act.name).second) a.fail("name", "a unique actuator name");
@@ -229,6 +238,12 @@ class Builder {
         act.kind = ActuatorKind::Direct;
         act.offset_m = a.number("joint_offset_m", 0.0);
         joint.role = JointRole::Direct;
+        // The joint's travel q + offset must meet its limits somewhere in the stroke range.
+        const double lo = act.stroke_lower_m + act.offset_m, hi = act.stroke_upper_m + act.offset_m;
+        if (jointNodes_.at(act.joint).has("limits_m") && (hi < joint.lower || lo > joint.upper))
+          a.fail("stroke_limits_m", "strokes whose joint travel (stroke + joint_offset_m: " +
+                                        str(lo) + " to " + str(hi) + " m) meets the joint limits " +
+                                        str(joint.lower) + " to " + str(joint.upper) + " m");
       } else {
         a.expectKeys({"name", "type", "joint", "stroke_limits_m", "base_pin", "end_pin",
                       "pin_length_at_zero_stroke_m", "barrel", "rod"});
@@ -279,12 +294,26 @@ class Builder {
     const double delta = std::remainder(mid + beta_b, 2 * kPi);
     t.sigma = delta >= 0 ? 1.0 : -1.0;
     t.theta_base_rad = mid - delta;
+    double l_min = 1e300, l_max = 0;  // pin-to-pin lengths over the joint limits
     for (double theta : {joint.lower, joint.upper}) {
       const double psi = t.sigma * (theta - t.theta_base_rad);
       if (!(psi > 1e-6 && psi < kPi - 1e-6))
         lim.fail("limits_rad", "limits inside one assembly branch (joint angle " + str(theta) +
                                    " rad puts the pins in line with the joint axis)");
+      const double l =
+          std::sqrt(t.r_a_m * t.r_a_m + t.r_b_m * t.r_b_m - 2 * t.r_a_m * t.r_b_m * std::cos(psi));
+      l_min = std::min(l_min, l);
+      l_max = std::max(l_max, l);
     }
+    // The triangle closes only for pin-to-pin lengths the joint limits allow (l(psi) is
+    // monotonic on (0, pi)); strokes that never give such a length leave no usable motion.
+    const double l_lo = act.offset_m + act.stroke_lower_m, l_hi = act.offset_m + act.stroke_upper_m;
+    if (!(std::max(l_lo, l_min) < std::min(l_hi, l_max)))
+      a.fail("pin_length_at_zero_stroke_m",
+             "pin-to-pin lengths (this + stroke_limits_m: " + str(l_lo) + " to " + str(l_hi) +
+                 " m) that close the actuator triangle within the joint limits (" + str(l_min) +
+                 " to " + str(l_max) + " m; pins " + str(t.r_a_m) + " and " + str(t.r_b_m) +
+                 " m from the joint axis)");
     act.rod_frame_offset_m = 0;
     const YamlReader barrel = a.child("barrel"), rod = a.child("rod");
     barrel.expectKeys({"mass_kg", "com_m", "inertia_kg_m2"});
@@ -384,15 +413,18 @@ IkOptions loadIkOptions(const YamlReader& config, const Model& model) {
     if (o.task_axes.rows() > model.nq()) ik->fail("task_axes", "no more directions than actuators");
   }
   if (auto init = ik->optionalChild("initial_strokes_m")) {
+    std::vector<std::string> names;
+    for (const Actuator& act : model.actuators) names.push_back(act.name);
+    init->expectNames(names, "the name of an actuator");
     o.initial_guess_m.resize(model.nq());
     for (int a = 0; a < model.nq(); ++a) {
       const Actuator& act = model.actuators[a];
       o.initial_guess_m[a] =
           init->number(act.name, 0.5 * (act.stroke_lower_m + act.stroke_upper_m));
-    }
-    for (const auto& kv : init->node()) {
-      if (model.actuatorIndex(kv.first.Scalar()) < 0)
-        init->fail(kv.first.Scalar(), "the name of an actuator");
+      if (o.initial_guess_m[a] < act.stroke_lower_m || o.initial_guess_m[a] > act.stroke_upper_m)
+        init->fail(act.name, "a stroke within the actuator's stroke_limits_m (" +
+                                 str(act.stroke_lower_m) + " to " + str(act.stroke_upper_m) +
+                                 " m)");
     }
   }
   return o;

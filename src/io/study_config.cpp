@@ -1,6 +1,8 @@
 #include "hdmm/io/study_config.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <sstream>
 
 #include "hdmm/io/emla_config.hpp"
 #include "hdmm/io/machine_config.hpp"
@@ -8,6 +10,20 @@
 
 namespace hdmm::io {
 namespace {
+
+// The longest motion a study samples (duration x ik.sample_rate_hz): beyond it the samples alone
+// take gigabytes, so a mistyped rate or duration fails here instead of exhausting memory.
+constexpr double kMaxSamples = 1e7;
+
+std::string str(double v) {
+  std::ostringstream os;
+  os.precision(10);
+  os << v;
+  return os.str();
+}
+
+// A count written out in full while it fits, else like any number.
+std::string count(double n) { return n < 1e15 ? std::to_string(std::llround(n)) : str(n); }
 
 // payload_grid_kg: {from, to, step}; series_payloads_kg: [..]; output_rate_hz; paper_step_kg;
 // regeneration: battery | brake_resistor; efficiency_threshold_W; payload_search_limit_kg.
@@ -20,18 +36,22 @@ void readStudy(const YamlReader& r, StudyInputs& in) {
     g->expectKeys({"from", "to", "step"});
     const double from = g->nonNegative("from"), to = g->nonNegative("to"),
                  step = g->positive("step");
-    if (to < from) g->fail("to", "a payload >= from (" + std::to_string(from) + " kg)");
-    const long n = std::lround(std::floor((to - from) / step + 1e-9));
-    if (n > 100000) g->fail("step", "at most 100000 payloads in the grid");
+    if (to < from)
+      g->fail("to", "a payload >= from (" + str(from) + " kg), else the payload grid is empty");
+    // Counted in double: a huge (to - from) / step must not overflow an integer.
+    const double intervals = std::floor((to - from) / step + 1e-9);
+    if (!(intervals < 100000))
+      g->fail("step", "at most 100000 payloads in the grid (got " + count(intervals + 1) + ")");
+    const long n = std::lround(intervals);
     for (long i = 0; i <= n; ++i) o.payloads_kg.push_back(from + step * static_cast<double>(i));
   }
   if (r.has("series_payloads_kg")) {
     o.series_payloads_kg.clear();
     for (const YamlReader& e : r.sequence("series_payloads_kg")) {
       double m = 0;
-      if (!e.node().IsScalar() || !YAML::convert<double>::decode(e.node(), m) || !(m >= 0))
-        e.failHere("'" + (e.node().IsScalar() ? e.node().Scalar() : std::string("?")) + "'",
-                   "a payload >= 0 kg");
+      if (!e.node().IsScalar() || !YAML::convert<double>::decode(e.node(), m) ||
+          !std::isfinite(m) || !(m >= 0) || e.node().Tag() == "!")
+        e.failHere(YamlReader::render(e.node()), "a finite payload >= 0 kg");
       o.series_payloads_kg.push_back(m);
     }
   }
@@ -72,12 +92,34 @@ StudyInputs loadStudy(const std::string& file, const StudySections& sections) {
   if (sections.trajectory) {
     in.trajectory = loadTrajectory(root.child("trajectory"));
     in.ik = loadIkOptions(root, in.model);
+    const double samples = in.trajectory->duration_s() * in.ik.sample_rate_hz;
+    if (samples > kMaxSamples) {
+      const YamlReader ik = root.has("ik") ? root.child("ik") : root;
+      const std::string got = str(in.trajectory->duration_s()) + " s x " +
+                              str(in.ik.sample_rate_hz) + " Hz = " + count(samples) + " samples";
+      const std::string expected =
+          "at most " + count(kMaxSamples) + " samples (trajectory duration x ik.sample_rate_hz)";
+      if (ik.has("sample_rate_hz")) ik.child("sample_rate_hz").failHere(got, expected);
+      ik.failHere(got, expected);
+    }
   }
   if (sections.emla) in.emlas = loadEmlas(root, in.model);
   in.sweep.series_payloads_kg = {0, 50, 100, 150, 200};
   if (auto st = root.optionalChild("study")) readStudy(*st, in);
   if (in.sweep.payloads_kg.empty())
     for (int i = 0; i <= 20; ++i) in.sweep.payloads_kg.push_back(10.0 * i);
+  // The sweep keeps the time series of the grid's payloads equal to a series payload: any
+  // other series payload would be dropped without a word.
+  const std::vector<double>& grid = in.sweep.payloads_kg;
+  if (root.has("study") && root.child("study").has("series_payloads_kg")) {
+    const std::vector<YamlReader> series = root.child("study").sequence("series_payloads_kg");
+    for (std::size_t i = 0; i < series.size(); ++i)
+      if (std::find(grid.begin(), grid.end(), in.sweep.series_payloads_kg[i]) == grid.end())
+        series[i].failHere(YamlReader::render(series[i].node()),
+                           "a payload of the payload grid (" + str(grid.front()) + " to " +
+                               str(grid.back()) + " kg, " + std::to_string(grid.size()) +
+                               " payloads), else its time series is not written");
+  }
   if (auto b = root.optionalChild("battery")) readBattery(*b, in.battery);
   return in;
 }

@@ -259,7 +259,7 @@ const std::vector<BadCase> kBadCases = {
     {"StringForNumber",
      {{"mass_kg: 25.52660174", "mass_kg: heavy"}},
      "machine.bodies[1].inertials[0].mass_kg",
-     "got 'heavy', expected a number",
+     "got 'heavy', expected a number in kg",
      "mass_kg: heavy"},
     {"StringInVector",
      {{"com_m: [0.60504569, 0.27199376, 0.00002484]", "com_m: [0.60504569, y, 0.00002484]"}},
@@ -274,7 +274,7 @@ const std::vector<BadCase> kBadCases = {
     {"NanMass",
      {{"mass_kg: 25.52660174", "mass_kg: .nan"}},
      "machine.bodies[1].inertials[0].mass_kg",
-     "got '.nan', expected a finite number",
+     "got '.nan', expected a finite number in kg",
      "mass_kg: .nan"},
     {"InfInVector",
      {{"xyz_m: [1.0071227324212, 0, 0]", "xyz_m: [.inf, 0, 0]"}},
@@ -294,7 +294,7 @@ const std::vector<BadCase> kBadCases = {
     {"NegativeMass",
      {{"mass_kg: 9.26136143", "mass_kg: -9.26136143"}},
      "machine.bodies[2].inertials[1].mass_kg",
-     "expected a number > 0",
+     "expected a number > 0 kg",
      "mass_kg: -9.26136143"},
     {"ZeroMass",
      {{"mass_kg: 9.26136143", "mass_kg: 0"}},
@@ -312,7 +312,7 @@ const std::vector<BadCase> kBadCases = {
     {"NegativePayload",
      {{"payload: {mass_kg: 0,", "payload: {mass_kg: -5,"}},
      "machine.payload.mass_kg",
-     "expected a number >= 0",
+     "expected a number >= 0 kg",
      "mass_kg: -5"},
     // --- inertia tensors and rotations ---
     {"InertiaNotPositiveDefinite",
@@ -471,7 +471,8 @@ const std::vector<BadCase> kBadCases = {
     {"InvertedStrokeLimits",
      {{"# x10\n      stroke_limits_m: [0, 0.59]", "# x10\n      stroke_limits_m: [0.5, 0.1]"}},
      "machine.actuators[0].stroke_limits_m",
-     "got a sequence of 2, expected [lower, upper] with lower < upper",
+     "got a sequence of 2, expected [lower, upper] with lower < upper, in m (lower 0.5 is not "
+     "below upper 0.1)",
      "stroke_limits_m: [0.5, 0.1]"},
     {"EmptyStrokeRange",
      {{"stroke_limits_m: [0, 1.1]", "stroke_limits_m: [1.1, 1.1]"}},
@@ -548,8 +549,61 @@ const std::vector<BadCase> kBadCases = {
     {"InitialStrokeForUnknownActuator",
      {{"sample_rate_hz: 1000", "initial_strokes_m: {lift: 0.3, lfit: 0.2}"}},
      "ik.initial_strokes_m.lfit",
-     "expected the name of an actuator",
+     "expected the name of an actuator (did you mean 'lift'?)",
      "lfit"},
+    {"InitialStrokeOutsideStrokeLimits",
+     {{"sample_rate_hz: 1000", "initial_strokes_m: {telescope: 1.5}"}},
+     "ik.initial_strokes_m.telescope",
+     "got '1.5', expected a stroke within the actuator's stroke_limits_m (0 to 1.1 m)",
+     "1.5}"},
+    {"DuplicateInitialStroke",
+     {{"sample_rate_hz: 1000", "initial_strokes_m: {lift: 0.3, lift: 0.2}"}},
+     "ik.initial_strokes_m.lift",
+     "got duplicate key 'lift'",
+     "lift: 0.2"},
+    {"OverflowIkGain",
+     {{"kd_1_s: 100", "kd_1_s: 1e999"}},
+     "ik.kd_1_s",
+     "got '1e999', expected a finite number in 1/s",
+     "1e999"},
+    {"EmptyOptionalIkValue",
+     {{"null_damping_1_s: 20", "null_damping_1_s:"}},
+     "ik.null_damping_1_s",
+     "got nothing, expected a number >= 0 1/s (the key is written without a value",
+     "null_damping_1_s:"},
+    // --- gaps closed with the bad-config corpus (tests/data/bad) ---
+    {"MisspeltActuatorType",  // read before the other keys: once reported as a missing type
+     {{"      type: direct\n", "      tpye: direct\n"}},
+     "machine.actuators[2].tpye",
+     "got unknown key 'tpye', expected a known key (did you mean 'type'?)",
+     "tpye"},
+    {"MisspeltJointType",
+     {{"joint: {type: fixed}", "joint: {typ: fixed}"}},
+     "machine.bodies[0].joint.typ",
+     "did you mean 'type'?",
+     "typ: fixed"},
+    {"QuotedNumber",
+     {{"mass_kg: 25.52660174", "mass_kg: \"25.52660174\""}},
+     "machine.bodies[1].inertials[0].mass_kg",
+     "got \"25.52660174\", expected a number in kg, written without quotes",
+     "\"25.52660174\""},
+    {"PinLengthTooShortToCloseTheTriangle",  // lengths 0.1 to 0.69 m, below the lift's reach
+     {{"pin_length_at_zero_stroke_m: 0.83  # x10", "pin_length_at_zero_stroke_m: 0.10  # x10"}},
+     "machine.actuators[0].pin_length_at_zero_stroke_m",
+     "got '0.10', expected pin-to-pin lengths (this + stroke_limits_m: 0.1 to 0.69 m) that close "
+     "the actuator triangle within the joint limits",
+     "0.10  # x10"},
+    {"PinLengthTooLongToCloseTheTriangle",  // beyond L2 + L21 = 1.441 m, the tilt's dead centre
+     {{"pin_length_at_zero_stroke_m: 0.83  # x20", "pin_length_at_zero_stroke_m: 1.50  # x20"}},
+     "machine.actuators[1].pin_length_at_zero_stroke_m",
+     "(this + stroke_limits_m: 1.5 to 2.09 m) that close the actuator triangle",
+     "1.50  # x20"},
+    {"DirectStrokeNeverMeetsTheJointTravel",
+     {{"stroke_limits_m: [0, 1.1]", "stroke_limits_m: [-3, -2]"}},
+     "machine.actuators[2].stroke_limits_m",
+     "expected strokes whose joint travel (stroke + joint_offset_m: -3 to -2 m) meets the joint "
+     "limits 0 to 1.1 m",
+     "stroke_limits_m: [-3, -2]"},
     // --- YAML syntax (no key path: the parser reports where it stopped) ---
     {"YamlSyntaxError",
      {{"  gravity_m_s2: [0, -9.8066, 0]", "  gravity_m_s2: [0, -9.8066, 0]]"}},
@@ -632,6 +686,23 @@ TEST(MachineConfigGap, AxisOnFixedJointIsRejected) {
   const std::string msg = loadError(text);
   EXPECT_TRUE(oneLine(msg)) << msg;
   EXPECT_NE(msg.find("machine.bodies[0].joint.axis"), std::string::npos) << msg;
+}
+
+// The new stroke rules reject only ranges that never work: strokes that overlap the usable
+// lengths or travel in part are accepted (the limits then bind during the motion).
+TEST(MachineConfigGap, PartlyUsableStrokeRangesAreAccepted) {
+  // Lift: 0.5 + [0, 0.59] m reaches into the triangle's lengths (about 0.81 to 1.38 m).
+  EXPECT_EQ(loadError(applyEdits(referenceText(), {{"pin_length_at_zero_stroke_m: 0.83  # x10",
+                                                    "pin_length_at_zero_stroke_m: 0.50  # x10"}})),
+            "no error");
+  // Telescope: strokes [0.5, 2] m meet the joint's travel [0, 1.1] m.
+  EXPECT_EQ(loadError(applyEdits(referenceText(),
+                                 {{"stroke_limits_m: [0, 1.1]", "stroke_limits_m: [0.5, 2]"}})),
+            "no error");
+  // Initial strokes on the limits themselves are inside them.
+  EXPECT_EQ(loadError(applyEdits(referenceText(), {{"sample_rate_hz: 1000",
+                                                    "initial_strokes_m: {lift: 0, tilt: 0.59}"}})),
+            "no error");
 }
 
 INSTANTIATE_TEST_SUITE_P(MachineConfig, BadConfig, testing::ValuesIn(kBadCases),
