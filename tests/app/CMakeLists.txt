@@ -23,3 +23,11 @@ hdmm_add_test(test_summary_schema test_summary_schema.cpp nlohmann_json::nlohman
 target_compile_definitions(test_summary_schema PRIVATE HDMM_CLI="$<TARGET_FILE:hdmm_cli>"
   HDMM_SCHEMA_DIR="${PROJECT_SOURCE_DIR}/schemas")
 add_dependencies(test_summary_schema hdmm_cli)
+
+# The bad-config corpus: one test per tests/data/bad/*.expected, listed when the test is built,
+# so a change of the corpus rebuilds it.
+hdmm_add_test(test_bad_corpus test_bad_corpus.cpp)
+target_compile_definitions(test_bad_corpus PRIVATE HDMM_CLI="$<TARGET_FILE:hdmm_cli>")
+add_dependencies(test_bad_corpus hdmm_cli)
+file(GLOB hdmm_bad_corpus CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/tests/data/bad/*")
+set_property(SOURCE test_bad_corpus.cpp APPEND PROPERTY OBJECT_DEPENDS ${hdmm_bad_corpus})
