@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <thread>
 
 #include "commands.hpp"
 #include "hdmm/io/efficiency_map_csv.hpp"
@@ -47,6 +48,10 @@ CLI::App* addRunCommand(CLI::App& app, RunArgs& args) {
   cmd->add_option("--out", args.out,
                   "Output folder, written whole or not at all (default results)");
   cmd->add_flag("--force", args.force, "Replace an existing output folder");
+  cmd->add_option("--threads", args.threads,
+                  "Threads for the payload sweep (default: one per core); the results are the "
+                  "same, bit for bit, for any count")
+      ->check(CLI::Range(1, 256));
   cmd->add_flag_callback(
       "--no-figures", [&args] { args.figures = false; },
       "Skip the figures (no gnuplot needed); the report says so");
@@ -71,8 +76,12 @@ int runStudy(const RunArgs& args) {
   if (!solved) return kExitInfeasible;
   const IkResult& motion = *solved;
   const study::AffineLoads loads = study::affineLoads(in.model, motion);
+  study::SweepOptions sweep_options = in.sweep;
+  sweep_options.threads = args.threads > 0
+                              ? args.threads
+                              : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   const study::SweepResult sweep =
-      study::runSweep(in.emlas, loads, in.sweep, [](std::size_t i, std::size_t n) {
+      study::runSweep(in.emlas, loads, sweep_options, [](std::size_t i, std::size_t n) {
         std::fprintf(stderr, "\rhdmm run: payload %zu of %zu", i, n);
         if (i == n) std::fprintf(stderr, "\n");
       });

@@ -9,6 +9,7 @@ struct RunArgs {
   std::string out = "results";
   bool force = false;
   bool figures = true;
+  int threads = 0;  // 0: one per core
 };
 CLI::App* addRunCommand(CLI::App& app, RunArgs& args);
 int runStudy(const RunArgs& args);

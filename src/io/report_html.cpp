@@ -190,8 +190,9 @@ void sensitivitySection(std::ostream& o, const StudyReport& r) {
             x.paper_per_kg.peak_force_N);
       three(x.exact_per_kg.rms_force_N, x.central_per_kg.rms_force_N, x.paper_per_kg.rms_force_N);
       const std::size_t n = x.switching_samples;
-      o << (x.smooth ? td("yes")
-                     : td("no (" + std::to_string(n) + (n == 1 ? " sample)" : " samples)"), "no"))
+      o << (!x.checked ? td("not checked")
+            : x.smooth ? td("yes")
+                       : td("no (" + std::to_string(n) + (n == 1 ? " sample)" : " samples)"), "no"))
         << "</tr>\n";
     }
   }

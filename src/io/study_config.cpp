@@ -26,11 +26,12 @@ std::string str(double v) {
 std::string count(double n) { return n < 1e15 ? std::to_string(std::llround(n)) : str(n); }
 
 // payload_grid_kg: {from, to, step}; series_payloads_kg: [..]; output_rate_hz; paper_step_kg;
-// regeneration: battery | brake_resistor; efficiency_threshold_W; payload_search_limit_kg.
+// regeneration: battery | brake_resistor; efficiency_threshold_W; payload_search_limit_kg;
+// finite_difference_checks.
 void readStudy(const YamlReader& r, StudyInputs& in) {
   r.expectKeys({"payload_grid_kg", "series_payloads_kg", "output_rate_hz", "paper_step_kg",
                 "regeneration", "efficiency_threshold_W", "efficiency_threshold_fraction",
-                "payload_search_limit_kg"});
+                "payload_search_limit_kg", "finite_difference_checks"});
   study::SweepOptions& o = in.sweep;
   if (auto g = r.optionalChild("payload_grid_kg")) {
     g->expectKeys({"from", "to", "step"});
@@ -66,6 +67,7 @@ void readStudy(const YamlReader& r, StudyInputs& in) {
   if (o.metrics.efficiency_threshold_fraction >= 1)
     r.fail("efficiency_threshold_fraction", "a fraction of the peak load power in [0, 1)");
   in.payload_search_limit_kg = r.positive("payload_search_limit_kg", in.payload_search_limit_kg);
+  o.finite_difference_checks = r.flag("finite_difference_checks", o.finite_difference_checks);
 }
 
 void readBattery(const YamlReader& r, study::BatteryOptions& b) {
@@ -114,7 +116,9 @@ StudyInputs loadStudy(const std::string& file, const StudySections& sections) {
   if (root.has("study") && root.child("study").has("series_payloads_kg")) {
     const std::vector<YamlReader> series = root.child("study").sequence("series_payloads_kg");
     for (std::size_t i = 0; i < series.size(); ++i)
-      if (std::find(grid.begin(), grid.end(), in.sweep.series_payloads_kg[i]) == grid.end())
+      if (std::none_of(grid.begin(), grid.end(), [&](double m) {
+            return study::sameSweepPayload(m, in.sweep.series_payloads_kg[i]);
+          }))
         series[i].failHere(YamlReader::render(series[i].node()),
                            "a payload of the payload grid (" + str(grid.front()) + " to " +
                                str(grid.back()) + " kg, " + std::to_string(grid.size()) +

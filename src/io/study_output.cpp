@@ -86,7 +86,8 @@ void writeSummaryJson(std::ostream& out, const StudyReport& r) {
       ja["paper_difference_per_kg"] = scalars(x.paper_per_kg, "_per_kg");
       ja["energy_paper_eta_map_J"] = x.energy_paper_eta_map_J;
       ja["energy_power_map_J"] = x.energy_power_map_J;
-      ja["differentiable"] = x.smooth;
+      // Known only from the finite-difference checks; null without them.
+      ja["differentiable"] = x.checked ? ordered_json(x.smooth) : ordered_json(nullptr);
       ja["switching_samples"] = x.switching_samples;
       ja["envelope"] = {{"peak_current_A", x.envelope.peak_current_A},
                         {"rms_current_A", x.envelope.rms_current_A},
@@ -153,7 +154,8 @@ void writeSweepCsv(std::ostream& out, const StudyReport& r) {
       const auto v = asArray(x.value), d = asArray(x.exact_per_kg);
       for (std::size_t i = 0; i < v.size(); ++i) out << ',' << fmt(v[i]) << ',' << fmt(d[i]);
     }
-    for (const study::ActuatorPoint& x : p.actuators) out << ',' << (x.smooth ? 1 : 0);
+    for (const study::ActuatorPoint& x : p.actuators)
+      out << ',' << (x.checked ? (x.smooth ? "1" : "0") : "");
     out << '\n';
   }
 }
@@ -182,7 +184,7 @@ void writeTimeseriesCsv(std::ostream& out, const StudyReport& r, std::size_t i) 
           << fmt(d.force_N) << ',' << fmt(v.battery_power_W) << ',' << fmt(d.battery_power_W) << ','
           << fmt(v.energy_J) << ',' << fmt(d.energy_J) << ',' << eff(v.efficiency_terminal) << ','
           << eff(d.efficiency_terminal) << ',' << eff(v.efficiency_dc) << ','
-          << eff(d.efficiency_dc);
+          << eff(d.efficiency_dc) << ',' << (a.checked ? (a.differentiable[k] ? "1" : "0") : "");
     }
     out << '\n';
   }

@@ -176,6 +176,7 @@ class PayloadEvaluator {
     emla::EnvelopeAccumulator envelope;
     MapEnergyAccumulator map_energy(maps_[a], o_.emla.regeneration_to_battery);
     SeriesActuator kept;
+    kept.checked = checks;
     ActuatorPoint p;
     const std::size_t n = loads_.samples();
     const double dt = loads_.dt_s;
@@ -235,6 +236,10 @@ std::string roundingWarning(double step_kg, double m) {
 }
 
 }  // namespace
+
+bool sameSweepPayload(double grid_kg, double series_kg) {
+  return std::abs(grid_kg - series_kg) <= 1e-9 * std::max(1.0, std::abs(series_kg));
+}
 
 SweepResult runSweep(const std::vector<emla::EmlaParams>& emlas, const AffineLoads& loads,
                      const SweepOptions& o,

@@ -56,6 +56,7 @@ struct SeriesActuator {
   std::vector<MetricSample<double>> value, per_kg;  // decimated
   std::vector<emla::EmlaSample<double>> emla;       // decimated
   std::vector<bool> differentiable;  // false: the sample switches branch within the step
+  bool checked = false;              // differentiable is known (finite-difference checks ran)
 };
 
 struct SeriesPoint {
@@ -69,6 +70,10 @@ struct SweepResult {
   std::vector<SeriesPoint> series;
   std::vector<std::string> warnings;  // one line each
 };
+
+// Whether a series payload names grid payload m: equal to 1e-9 relative (a grid written as
+// from + i step, 0.1 x 3, still holds 0.3).
+bool sameSweepPayload(double grid_kg, double series_kg);
 
 // Payloads are evaluated independently (streamed: O(1) memory each unless their series are
 // kept), on options.threads threads; the result is the same, bit for bit, for any count.
