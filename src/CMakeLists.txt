@@ -33,6 +33,7 @@ add_library(hdmm
   io/efficiency_map_csv.cpp
   io/figures.cpp
   io/emla_csv.cpp
+  io/csv_number.cpp
   io/study_output.cpp
   io/study_figures.cpp
   io/report_html.cpp

@@ -4,16 +4,15 @@
 #include <cmath>
 #include <cstdio>
 
+#include "hdmm/io/csv_number.hpp"
+
 namespace hdmm::io {
 namespace {
 
-// ",<value>", or "," alone for NaN (never NaN text); infinity as "inf".
+// ",<value>", or "," alone where the value is undefined.
 void cell(std::ostream& out, double v, bool first = false) {
   if (!first) out << ',';
-  if (std::isnan(v)) return;
-  std::array<char, 32> buf{};
-  std::snprintf(buf.data(), buf.size(), "%.10g", v);
-  out << buf.data();
+  out << csvNumber(v);
 }
 
 void mapHeader(std::ostream& out) {

@@ -3,6 +3,8 @@
 #include <array>
 #include <cstdio>
 
+#include "hdmm/io/csv_number.hpp"
+
 namespace hdmm::io {
 
 std::string envelopeReasons(unsigned flags) {
@@ -31,15 +33,12 @@ void writeEmlaCsv(std::ostream& out, const std::vector<double>& t, const std::ve
          "screw_loss_W,gearbox_loss_W,planetary_loss_W,motor_friction_loss_W,iron_loss_W,"
          "copper_loss_W,inverter_conduction_loss_W,inverter_switching_loss_W,kinetic_rate_W,"
          "magnetic_rate_W,elastic_rate_W,field_weakening,envelope\n";
-  std::array<char, 40> buf{};
-  const auto num = [&](double v) {
-    std::snprintf(buf.data(), buf.size(), ",%.10g", v);
-    out << buf.data();
-  };
+  const auto num = [&](double v) { out << ',' << csvNumber(v); };
   for (std::size_t k = 0; k < series.size(); ++k) {
     const emla::EmlaSample<double>& s = series[k];
-    std::snprintf(buf.data(), buf.size(), "%.6f", t[k]);
-    out << buf.data();
+    std::array<char, 32> time{};
+    std::snprintf(time.data(), time.size(), "%.6f", t[k]);
+    out << time.data();
     for (double v : {force[k],
                      speed[k],
                      s.load_power_W,

@@ -4,6 +4,8 @@
 #include <cstdio>
 #include <string>
 
+#include "hdmm/io/csv_number.hpp"
+
 namespace hdmm::io {
 namespace {
 
@@ -11,11 +13,7 @@ void vectorColumns(std::string& header, const std::string& prefix, const char* u
   for (const char* axis : {"x", "y", "z"}) header += "," + prefix + axis + "_" + unit;
 }
 
-void number(std::ostream& out, double v) {
-  std::array<char, 32> buf{};
-  std::snprintf(buf.data(), buf.size(), ",%.10g", v);
-  out << buf.data();
-}
+void number(std::ostream& out, double v) { out << ',' << csvNumber(v); }
 
 }  // namespace
 

@@ -5,6 +5,8 @@
 #include <cstdio>
 #include <nlohmann/json.hpp>
 
+#include "hdmm/io/csv_number.hpp"
+
 namespace hdmm::io {
 namespace {
 
@@ -26,13 +28,7 @@ ordered_json scalars(const study::Scalars& s, const char* per) {
   return j;
 }
 
-std::string fmt(double v) {
-  if (!std::isfinite(v)) return "";
-  if (v == 0) v = 0;  // no "-0"
-  std::array<char, 32> b{};
-  std::snprintf(b.data(), b.size(), "%.10g", v);
-  return b.data();
-}
+std::string fmt(double v) { return csvNumber(v); }
 
 const char* kScalarNames[] = {
     "peak_force_N", "rms_force_N",        "peak_speed_m_s",          "peak_power_W",

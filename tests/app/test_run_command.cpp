@@ -3,8 +3,10 @@
 // the paper's-step warning, and its exit codes.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstring>
 #include <nlohmann/json.hpp>
+#include <sstream>
 
 #include "app/cli_runner.hpp"
 
@@ -49,6 +51,29 @@ void expectUnits(const json& j, const std::string& path, int& numbers) {
   }
 }
 
+// Every row of every CSV has the header's width, and no cell holds NaN or infinity as text
+// (undefined values are empty cells).
+void expectWellFormedCsvs(const fs::path& dir) {
+  int files = 0;
+  for (const auto& e : fs::directory_iterator(dir)) {
+    if (e.path().extension() != ".csv") continue;
+    ++files;
+    std::istringstream in(readFile(e.path()));
+    std::string line;
+    std::getline(in, line);
+    const auto width = std::count(line.begin(), line.end(), ',');
+    for (int row = 2; std::getline(in, line); ++row) {
+      ASSERT_EQ(std::count(line.begin(), line.end(), ','), width)
+          << e.path().filename() << " row " << row;
+      std::string lower = line;
+      std::transform(lower.begin(), lower.end(), lower.begin(), ::tolower);
+      ASSERT_EQ(lower.find("nan"), std::string::npos) << e.path().filename() << " row " << row;
+      ASSERT_EQ(lower.find("inf"), std::string::npos) << e.path().filename() << " row " << row;
+    }
+  }
+  EXPECT_GE(files, 3);
+}
+
 TEST(RunCommand, WritesTheStudyWithUnitsAndSensitivities) {
   TempDir dir;
   const fs::path config = dir.path() / "study.yaml", out = dir.path() / "results";
@@ -58,6 +83,7 @@ TEST(RunCommand, WritesTheStudyWithUnitsAndSensitivities) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   for (const char* f : {"summary.json", "sweep.csv", "timeseries_200kg.csv"})
     EXPECT_TRUE(fs::exists(out / f)) << f;
+  expectWellFormedCsvs(out);
   EXPECT_NE(r.err.find("warning: finite-difference step 2e-24 kg is not resolvable"),
             std::string::npos)
       << r.err;
