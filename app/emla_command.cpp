@@ -12,6 +12,7 @@
 #include "hdmm/io/emla_csv.hpp"
 #include "hdmm/io/study_config.hpp"
 #include "hdmm/study/actuator_duty.hpp"
+#include "interrupt.hpp"
 #include "output_dir.hpp"
 #include "staging_dir.hpp"
 #include "study_inputs.hpp"
@@ -41,19 +42,30 @@ int runEmla(const EmlaArgs& args) {
   if (!loaded) return kExitBadInput;
   const io::StudyInputs& in = *loaded;
   if (!mayWrite(args.out, args.force, "folder")) return kExitBadInput;
+  try {
+    // emla_<actuator>.csv: a row per motion sample, 33 fields of at most 17 bytes, and the
+    // envelope reasons; 1 MB more.
+    checkOutputSpace(args.out, estimateBytes(in.emlas.size() * motionSamples(in) * 40 * 17 + 1e6));
+  } catch (const std::exception& e) {
+    std::cerr << "error: " << e.what() << '\n';
+    return kExitIo;
+  }
   const double payload = args.payload_kg.value_or(in.model.payload_mass_kg);
   const auto solved = motionOrReport(args.config, in);
   if (!solved) return kExitInfeasible;
+  throwIfInterrupted();
   const IkResult& motion = *solved;
   const auto forces = actuatorLoads(in.model, motion, payload);
   emla::EvaluationOptions options;
   options.regeneration_to_battery = !args.no_regeneration;
   const auto series = study::evaluateActuators(in.model, in.emlas, motion, forces, options);
+  throwIfInterrupted();
   std::vector<double> t(motion.samples.size());
   for (std::size_t k = 0; k < t.size(); ++k) t[k] = motion.samples[k].t_s;
   try {
     StagingDir dir(args.out, args.force);
     for (int a = 0; a < in.model.nq(); ++a) {
+      throwIfInterrupted();
       std::vector<double> f(t.size()), v(t.size());
       for (std::size_t k = 0; k < t.size(); ++k) {
         f[k] = forces[k][a];
@@ -63,8 +75,10 @@ int runEmla(const EmlaArgs& args) {
       writeAtomically(dir.path() / ("emla_" + in.model.actuators[a].name + ".csv"),
                       [&](std::ostream& out) { io::writeEmlaCsv(out, t, f, v, s); });
     }
+    throwIfInterrupted();
     dir.commit();
   } catch (const std::exception& e) {
+    throwIfInterrupted();
     std::cerr << "error: " << e.what() << '\n';
     return kExitIo;
   }

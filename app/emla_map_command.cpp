@@ -16,6 +16,7 @@
 #include "hdmm/io/emla_config.hpp"
 #include "hdmm/io/figures.hpp"
 #include "hdmm/io/machine_config.hpp"
+#include "interrupt.hpp"
 #include "output_dir.hpp"
 #include "staging_dir.hpp"
 
@@ -181,12 +182,24 @@ int runEmlaMap(const EmlaMapArgs& args) {
     return kExitBadInput;
   }
 
+  try {
+    // Per actuator: the maps CSV (2 grid^2 rows of 6 fields of at most 17 bytes), as much
+    // again inline in the figure script, and 1.5 MB for the SVG and PNG; 1 MB more.
+    const double grid = args.grid;
+    checkOutputSpace(out_dir, static_cast<std::uintmax_t>(
+                                  emlas.size() * (4 * grid * grid * 6 * 17 + 1.5e6) + 1e6));
+  } catch (const std::exception& e) {
+    std::cerr << "error: " << e.what() << '\n';
+    return kExitIo;
+  }
+
   std::vector<std::string> report;
   try {
     // Files are moved into an existing folder (their clashes were checked above).
     StagingDir dir(out_dir, args.force, StagingDir::Existing::Merge);
     const fs::path& partial = dir.path();
     for (std::size_t a = 0; a < emlas.size(); ++a) {
+      throwIfInterrupted();
       const emla::EmlaParams& p = emlas[a];
       const auto mot =
           emla::computeEfficiencyMap(p, emla::Quadrant::Motoring, args.grid, args.grid);
@@ -201,8 +214,10 @@ int runEmlaMap(const EmlaMapArgs& args) {
       io::writeEfficiencyMapFigure(partial, "efficiency_map_" + p.name, mot, gen,
                                    points.empty() ? nullptr : &points[a]);
     }
+    throwIfInterrupted();
     dir.commit();
   } catch (const std::exception& e) {
+    throwIfInterrupted();
     std::string what = e.what();
     std::replace(what.begin(), what.end(), '\n', ' ');
     std::cerr << "error: " << what << '\n';

@@ -7,6 +7,7 @@
 #include "hdmm/dynamics/actuator_loads.hpp"
 #include "hdmm/io/kinematics_csv.hpp"
 #include "hdmm/io/study_config.hpp"
+#include "interrupt.hpp"
 #include "output_dir.hpp"
 #include "study_inputs.hpp"
 
@@ -55,17 +56,27 @@ int runKinematics(const KinematicsArgs& args) {
   const fs::path csv = out_dir / "kinematics.csv";
   std::error_code ec;
   if (!mayWrite(csv, args.force, "file")) return kExitBadInput;
+  try {
+    // A row per motion sample: 20 fields and 4 per actuator, of at most 17 bytes; 1 MB more.
+    checkOutputSpace(csv, estimateBytes(motionSamples(in) * (20 + 4 * model.nq()) * 17 + 1e6));
+  } catch (const std::exception& e) {
+    std::cerr << "error: " << e.what() << '\n';
+    return kExitIo;
+  }
   const auto solved = motionOrReport(args.config, in);
   if (!solved) return kExitInfeasible;
+  throwIfInterrupted();
   const IkResult& motion = *solved;
   const auto forces = actuatorLoads(model, motion, payload);
   try {
+    throwIfInterrupted();
     fs::create_directories(out_dir, ec);
     if (ec)
       throw std::runtime_error(out_dir.string() + ": cannot create the folder: " + ec.message());
     writeAtomically(csv,
                     [&](std::ostream& out) { io::writeKinematicsCsv(out, model, motion, forces); });
   } catch (const std::exception& e) {
+    throwIfInterrupted();
     std::cerr << "error: " << e.what() << '\n';
     return kExitIo;
   }

@@ -1,11 +1,13 @@
 // hdmm command-line tool: parses arguments and dispatches to one subcommand per file.
 #include <CLI/CLI.hpp>
 #include <algorithm>
+#include <cstdio>
 #include <iostream>
 #include <string>
 
 #include "commands.hpp"
 #include "emla_command.hpp"
+#include "interrupt.hpp"
 #include "run_command.hpp"
 
 int main(int argc, char** argv) {
@@ -28,9 +30,18 @@ int main(int argc, char** argv) {
     std::cerr << "error: " << what << " (see hdmm --help)\n";
     return hdmm::app::kExitBadInput;
   }
-  if (study->parsed()) return hdmm::app::runStudy(run);
-  if (kin->parsed()) return hdmm::app::runKinematics(kinematics);
-  if (map->parsed()) return hdmm::app::runEmlaMap(emla_map);
-  if (drive->parsed()) return hdmm::app::runEmla(emla);
+  hdmm::app::installInterruptHandlers();
+  try {
+    if (study->parsed()) return hdmm::app::runStudy(run);
+    if (kin->parsed()) return hdmm::app::runKinematics(kinematics);
+    if (map->parsed()) return hdmm::app::runEmlaMap(emla_map);
+    if (drive->parsed()) return hdmm::app::runEmla(emla);
+  } catch (const hdmm::app::Interrupted& e) {
+    // The staging folder is gone already (StagingDir's destructor, during the unwinding).
+    const CLI::App* cmd = app.get_subcommands().front();
+    std::fprintf(stderr, "hdmm %s: interrupted by %s, no results written\n",
+                 cmd->get_name().c_str(), e.signal == SIGINT ? "SIGINT" : "SIGTERM");
+    return 128 + e.signal;
+  }
   return 2;
 }

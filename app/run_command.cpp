@@ -6,15 +6,19 @@
 #include <algorithm>
 #include <cctype>
 #include <chrono>
+#include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <optional>
 
 #include "commands.hpp"
 #include "hdmm/io/efficiency_map_csv.hpp"
 #include "hdmm/io/report_html.hpp"
 #include "hdmm/io/study_figures.hpp"
 #include "hdmm/io/study_output.hpp"
+#include "interrupt.hpp"
 #include "output_dir.hpp"
 #include "staging_dir.hpp"
 #include "study_inputs.hpp"
@@ -30,6 +34,31 @@ bool usableInFileName(const std::string& name) {
          std::all_of(name.begin(), name.end(), [](unsigned char c) {
            return std::isalnum(c) || c == '_' || c == '-' || c == '.';
          });
+}
+
+// An estimate of what the run writes, for the free space check before it starts; about a
+// third high on the reference study (28.6 MB estimated, 21.3 MB written). With A actuators,
+// P payloads on the grid, S of them with time series of R decimated samples (the duty
+// cycle's duration times the IK sample rate, divided by the decimation stride), and CSV
+// fields of at most 17 bytes with the comma ("%.10g"):
+//   time series CSVs  S R (1 + 13 A) 17    their figures (fig7-10: inline data, SVG)  S R A 250
+//   sweep.csv  P (3 + 15 A) 17             summary.json  P A 2500
+//   per actuator: the efficiency map CSV, script, SVG and PNG, the envelope: 2.5 MB
+//   the other figures and report.html: 3 MB.
+std::uintmax_t estimatedOutputBytes(const io::StudyInputs& in) {
+  const double actuators = static_cast<double>(in.model.actuators.size());
+  const double payloads = static_cast<double>(in.sweep.payloads_kg.size());
+  double series = 0;
+  for (const double m : in.sweep.payloads_kg)
+    series +=
+        std::count(in.sweep.series_payloads_kg.begin(), in.sweep.series_payloads_kg.end(), m) > 0;
+  const double samples = motionSamples(in);
+  const double stride = std::max(1.0, std::round(in.ik.sample_rate_hz / in.sweep.output_rate_hz));
+  const double rows = std::ceil(samples / stride) + 1;
+  const double bytes = series * rows * (1 + 13 * actuators) * 17 + series * rows * actuators * 250 +
+                       payloads * (3 + 15 * actuators) * 17 + payloads * actuators * 2500 +
+                       actuators * 2.5e6 + 3e6;
+  return estimateBytes(bytes);
 }
 
 }  // namespace
@@ -67,15 +96,30 @@ int runStudy(const RunArgs& args) {
       return kExitBadInput;
     }
   if (!mayWrite(args.out, args.force, "folder")) return kExitBadInput;
+  // Before the run: room for the outputs, and the staging folder (removed unless committed).
+  std::optional<StagingDir> dir;
+  try {
+    checkOutputSpace(args.out, estimatedOutputBytes(in));
+    dir.emplace(args.out, args.force);
+  } catch (const std::exception& e) {
+    std::cerr << "error: " << e.what() << '\n';
+    return kExitIo;
+  }
   const auto solved = motionOrReport(config, in);
   if (!solved) return kExitInfeasible;
+  throwIfInterrupted();
   const IkResult& motion = *solved;
   const study::AffineLoads loads = study::affineLoads(in.model, motion);
   const study::SweepResult sweep =
       study::runSweep(in.emlas, loads, in.sweep, [](std::size_t i, std::size_t n) {
+        if (interruptSignal()) {
+          std::fprintf(stderr, "\n");  // ends the progress line
+          throwIfInterrupted();
+        }
         std::fprintf(stderr, "\rhdmm run: payload %zu of %zu", i, n);
         if (i == n) std::fprintf(stderr, "\n");
       });
+  throwIfInterrupted();
   io::StudyReport report;
   report.config_file = config;
   report.inputs = &in;
@@ -86,39 +130,46 @@ int runStudy(const RunArgs& args) {
   report.battery = study::batterySizing(sweep, in.battery);
   for (const std::string& w : sweep.warnings) std::cerr << "warning: " << w << '\n';
   try {
-    StagingDir dir(args.out, args.force);
+    throwIfInterrupted();
     report.run_time_s =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    writeAtomically(dir.path() / "summary.json",
+    writeAtomically(dir->path() / "summary.json",
                     [&](std::ostream& o) { io::writeSummaryJson(o, report); });
-    writeAtomically(dir.path() / "sweep.csv",
+    writeAtomically(dir->path() / "sweep.csv",
                     [&](std::ostream& o) { io::writeSweepCsv(o, report); });
-    for (std::size_t i = 0; i < sweep.series.size(); ++i)
-      writeAtomically(dir.path() / io::timeseriesFileName(sweep.series[i].payload_kg),
+    for (std::size_t i = 0; i < sweep.series.size(); ++i) {
+      throwIfInterrupted();
+      writeAtomically(dir->path() / io::timeseriesFileName(sweep.series[i].payload_kg),
                       [&](std::ostream& o) { io::writeTimeseriesCsv(o, report, i); });
+    }
+    throwIfInterrupted();
     const std::vector<io::ActuatorMaps> maps =
         io::computeActuatorMaps(in.emlas, kMapGrid, in.sweep.emla);
     for (const io::ActuatorMaps& m : maps) {
       const std::string& name = m.motoring.name;
-      writeAtomically(dir.path() / (io::efficiencyMapStem(name) + ".csv"), [&](std::ostream& o) {
+      writeAtomically(dir->path() / (io::efficiencyMapStem(name) + ".csv"), [&](std::ostream& o) {
         io::writeEfficiencyMapCsv(o, m.motoring, m.generating);
       });
-      writeAtomically(dir.path() / ("envelope_" + name + ".csv"),
+      writeAtomically(dir->path() / ("envelope_" + name + ".csv"),
                       [&](std::ostream& o) { io::writeEnvelopeCsv(o, m.motoring, m.generating); });
     }
     std::vector<io::StudyFigure> figures;
+    throwIfInterrupted();
     if (args.figures) {
       const double m = io::mapPointsPayload_kg(sweep);
       std::vector<io::OperatingPoints> points;
       for (std::size_t a = 0; a < in.emlas.size(); ++a)
         points.push_back(io::operatingPoints(loads, a, m));
-      figures = io::writeStudyFigures(dir.path(), report, maps, points);
+      figures = io::writeStudyFigures(dir->path(), report, maps, points);
     }
-    writeAtomically(dir.path() / "report.html", [&](std::ostream& o) {
+    throwIfInterrupted();
+    writeAtomically(dir->path() / "report.html", [&](std::ostream& o) {
       io::writeReportHtml(o, report, figures, args.figures);
     });
-    dir.commit();
+    throwIfInterrupted();
+    dir->commit();
   } catch (const std::exception& e) {
+    throwIfInterrupted();  // e.g. gnuplot ended by the terminal's SIGINT: an interruption
     std::string what = e.what();
     std::replace(what.begin(), what.end(), '\n', ' ');
     std::cerr << "error: " << what << '\n';

@@ -1,6 +1,8 @@
 #pragma once
 // The steps every study subcommand starts with, each printing its own one-line error: load
 // and validate the config, refuse to overwrite outputs without --force, solve the motion.
+#include <cmath>
+#include <cstdint>
 #include <filesystem>
 #include <iostream>
 #include <optional>
@@ -27,6 +29,17 @@ inline bool mayWrite(const std::filesystem::path& out, bool force, const char* k
   std::cerr << "error: " << out.string() << ": exists, expected a new " << kind
             << " (use --force)\n";
   return false;
+}
+
+// Samples of the motion the IK will produce (for output size estimates, before solving).
+inline double motionSamples(const io::StudyInputs& in) {
+  return std::floor(in.trajectory->duration_s() * in.ik.sample_rate_hz) + 1;
+}
+
+// Output size estimates in bytes, saturating far above any disk.
+inline std::uintmax_t estimateBytes(double bytes) {
+  return std::isfinite(bytes) && bytes < 1e18 ? static_cast<std::uintmax_t>(bytes)
+                                              : std::uintmax_t{1} << 60;
 }
 
 // nullopt after printing where the motion fails: exit with kExitInfeasible.

@@ -23,3 +23,15 @@ hdmm_add_test(test_summary_schema test_summary_schema.cpp nlohmann_json::nlohman
 target_compile_definitions(test_summary_schema PRIVATE HDMM_CLI="$<TARGET_FILE:hdmm_cli>"
   HDMM_SCHEMA_DIR="${PROJECT_SOURCE_DIR}/schemas")
 add_dependencies(test_summary_schema hdmm_cli)
+
+hdmm_add_test(test_interrupt test_interrupt.cpp)
+target_compile_definitions(test_interrupt PRIVATE HDMM_CLI="$<TARGET_FILE:hdmm_cli>")
+add_dependencies(test_interrupt hdmm_cli)
+
+hdmm_add_test(test_safe_outputs test_safe_outputs.cpp)
+target_compile_definitions(test_safe_outputs PRIVATE HDMM_CLI="$<TARGET_FILE:hdmm_cli>")
+add_dependencies(test_safe_outputs hdmm_cli)
+
+hdmm_add_test(test_reproducible_outputs test_reproducible_outputs.cpp)
+target_compile_definitions(test_reproducible_outputs PRIVATE HDMM_CLI="$<TARGET_FILE:hdmm_cli>")
+add_dependencies(test_reproducible_outputs hdmm_cli)
