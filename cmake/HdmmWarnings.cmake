@@ -4,3 +4,24 @@ target_compile_features(hdmm_options INTERFACE cxx_std_20)
 target_compile_options(hdmm_options INTERFACE
   -Wall -Wextra -Wpedantic -Wshadow -Wno-deprecated-copy
   $<$<CONFIG:Release>:-O3>)
+
+# HDMM_SANITIZE: AddressSanitizer (with LeakSanitizer) and UndefinedBehaviorSanitizer on every
+# target linking hdmm_options; any report aborts (no recovery). scripts/sanitize.sh uses it.
+if(HDMM_SANITIZE)
+  set(hdmm_sanitizers -fsanitize=address,undefined -fno-sanitize-recover=all)
+  target_compile_options(hdmm_options INTERFACE ${hdmm_sanitizers} -fno-omit-frame-pointer -g)
+  target_link_options(hdmm_options INTERFACE ${hdmm_sanitizers})
+endif()
+
+# HDMM_FUZZ (clang only): coverage instrumentation for libFuzzer plus ASan and UBSan on every
+# target; the fuzz targets themselves link the libFuzzer driver (fuzz/CMakeLists.txt).
+if(HDMM_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "HDMM_FUZZ needs clang (libFuzzer), got ${CMAKE_CXX_COMPILER_ID}: "
+                        "configure with -DCMAKE_CXX_COMPILER=clang++")
+  endif()
+  target_compile_options(hdmm_options INTERFACE
+    -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all
+    -fno-omit-frame-pointer -g)
+  target_link_options(hdmm_options INTERFACE -fsanitize=address,undefined)
+endif()

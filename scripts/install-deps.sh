@@ -1,9 +1,12 @@
 #!/usr/bin/env bash
 # Installs the Debian 12 packages hdmm needs to build, test and plot, if any is missing.
+# clang and libclang-rt-dev (libFuzzer and clang's sanitizer runtimes, only recommended by
+# clang, so not installed with --no-install-recommends) are for scripts/fuzz.sh; gcc's
+# sanitizer runtimes (scripts/sanitize.sh) come with build-essential.
 set -euo pipefail
 packages=(build-essential cmake clang-format libeigen3-dev libyaml-cpp-dev libcli11-dev
           nlohmann-json3-dev libgtest-dev libgmock-dev libbenchmark-dev liborocos-kdl-dev
-          gnuplot-nox python3-jsonschema)
+          gnuplot-nox python3-jsonschema clang libclang-rt-dev)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -1,7 +1,16 @@
 #!/usr/bin/env bash
-# Builds hdmm and runs every test; also checks the source format.
+# Builds hdmm and runs every test; also checks the source format. Then the whole test suite
+# again under ASan + UBSan (scripts/sanitize.sh, build-sanitize/) and the config loader's
+# fuzzer for 60 s (scripts/fuzz.sh, build-fuzz/). Prints the time of each part.
 set -euo pipefail
 cd "$(dirname "$0")/.."
+t0=$SECONDS
 bash scripts/build.sh
 git ls-files '*.cpp' '*.hpp' | xargs clang-format --dry-run --Werror
 ctest --test-dir build --output-on-failure -j"$(nproc)"
+t1=$SECONDS
+bash scripts/sanitize.sh
+t2=$SECONDS
+bash scripts/fuzz.sh 60
+t3=$SECONDS
+echo "test.sh: normal $((t1 - t0)) s, sanitizers $((t2 - t1)) s, fuzzing $((t3 - t2)) s, total $((t3 - t0)) s"

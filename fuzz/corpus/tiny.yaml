@@ -1,0 +1,1 @@
+machine: {name: x}
