@@ -97,10 +97,10 @@ int runStudy(const RunArgs& args) {
     }
   if (!mayWrite(args.out, args.force, "folder")) return kExitBadInput;
   // Before the run: room for the outputs, and the staging folder (removed unless committed).
-  std::optional<StagingDir> dir;
+  std::optional<StagingDir> staging;
   try {
     checkOutputSpace(args.out, estimatedOutputBytes(in));
-    dir.emplace(args.out, args.force);
+    staging.emplace(args.out, args.force);
   } catch (const std::exception& e) {
     std::cerr << "error: " << e.what() << '\n';
     return kExitIo;
@@ -130,16 +130,17 @@ int runStudy(const RunArgs& args) {
   report.battery = study::batterySizing(sweep, in.battery);
   for (const std::string& w : sweep.warnings) std::cerr << "warning: " << w << '\n';
   try {
+    StagingDir& dir = *staging;
     throwIfInterrupted();
     report.run_time_s =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    writeAtomically(dir->path() / "summary.json",
+    writeAtomically(dir.path() / "summary.json",
                     [&](std::ostream& o) { io::writeSummaryJson(o, report); });
-    writeAtomically(dir->path() / "sweep.csv",
+    writeAtomically(dir.path() / "sweep.csv",
                     [&](std::ostream& o) { io::writeSweepCsv(o, report); });
     for (std::size_t i = 0; i < sweep.series.size(); ++i) {
       throwIfInterrupted();
-      writeAtomically(dir->path() / io::timeseriesFileName(sweep.series[i].payload_kg),
+      writeAtomically(dir.path() / io::timeseriesFileName(sweep.series[i].payload_kg),
                       [&](std::ostream& o) { io::writeTimeseriesCsv(o, report, i); });
     }
     throwIfInterrupted();
@@ -147,10 +148,10 @@ int runStudy(const RunArgs& args) {
         io::computeActuatorMaps(in.emlas, kMapGrid, in.sweep.emla);
     for (const io::ActuatorMaps& m : maps) {
       const std::string& name = m.motoring.name;
-      writeAtomically(dir->path() / (io::efficiencyMapStem(name) + ".csv"), [&](std::ostream& o) {
+      writeAtomically(dir.path() / (io::efficiencyMapStem(name) + ".csv"), [&](std::ostream& o) {
         io::writeEfficiencyMapCsv(o, m.motoring, m.generating);
       });
-      writeAtomically(dir->path() / ("envelope_" + name + ".csv"),
+      writeAtomically(dir.path() / ("envelope_" + name + ".csv"),
                       [&](std::ostream& o) { io::writeEnvelopeCsv(o, m.motoring, m.generating); });
     }
     std::vector<io::StudyFigure> figures;
@@ -160,14 +161,14 @@ int runStudy(const RunArgs& args) {
       std::vector<io::OperatingPoints> points;
       for (std::size_t a = 0; a < in.emlas.size(); ++a)
         points.push_back(io::operatingPoints(loads, a, m));
-      figures = io::writeStudyFigures(dir->path(), report, maps, points);
+      figures = io::writeStudyFigures(dir.path(), report, maps, points);
     }
     throwIfInterrupted();
-    writeAtomically(dir->path() / "report.html", [&](std::ostream& o) {
+    writeAtomically(dir.path() / "report.html", [&](std::ostream& o) {
       io::writeReportHtml(o, report, figures, args.figures);
     });
     throwIfInterrupted();
-    dir->commit();
+    dir.commit();
   } catch (const std::exception& e) {
     throwIfInterrupted();  // e.g. gnuplot ended by the terminal's SIGINT: an interruption
     std::string what = e.what();

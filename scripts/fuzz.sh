@@ -3,15 +3,18 @@
 # runs it for a bounded time: scripts/fuzz.sh [seconds] (default 60). Seeds: fuzz/corpus/;
 # inputs it finds are kept in build-fuzz/corpus/, a crashing one in build-fuzz/artifacts/.
 # Fails on any crash, sanitizer report, leak, uncaught exception, hang (> 10 s) or > 2 GB RSS.
+# The library is built as released (-O2 -g -DNDEBUG); FUZZ_ASSERTIONS=1 keeps the assertions
+# (Eigen's too) in, which finds more: see fuzz/README.md.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds="${1:-60}"
 bash scripts/install-deps.sh
 build=build-fuzz
-# -O2 -g without -DNDEBUG: assertions are findings too.
+flags="-O2 -g -DNDEBUG"
+if [[ "${FUZZ_ASSERTIONS:-0}" == 1 ]]; then flags="-O2 -g"; build=build-fuzz-assert; fi
 cmake -S . -B "$build" -DCMAKE_CXX_COMPILER=clang++ -DHDMM_FUZZ=ON -DHDMM_BUILD_TESTS=OFF \
   -DHDMM_BUILD_BENCH=OFF -DHDMM_BUILD_APP=OFF -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O2 -g" >/dev/null
+  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="$flags" >/dev/null
 cmake --build "$build" -j"$(nproc)" --target fuzz_config
 mkdir -p "$build/corpus" "$build/artifacts" "$build/tmp"
 log="$build/fuzz_config.log"
