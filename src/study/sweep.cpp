@@ -251,6 +251,7 @@ SweepResult runSweep(const std::vector<emla::EmlaParams>& emlas, const AffineLoa
   std::vector<PayloadOutcome> outcomes(n);
   std::atomic<std::size_t> next{0}, done{0};
   std::atomic<bool> cancel{false};
+  std::size_t reported = 0;  // by the calling thread
   const auto work = [&](bool report) {
     for (std::size_t i; !cancel && (i = next++) < n;) {
       const double m = o.payloads_kg[i];
@@ -258,7 +259,7 @@ SweepResult runSweep(const std::vector<emla::EmlaParams>& emlas, const AffineLoa
                         o.series_payloads_kg.end();
       outcomes[i] = evaluator.evaluate(m, keep);
       const std::size_t finished = ++done;
-      if (report && progress) progress(finished, n);
+      if (report && progress) progress(reported = finished, n);
     }
   };
   const std::size_t extra =
@@ -278,7 +279,7 @@ SweepResult runSweep(const std::vector<emla::EmlaParams>& emlas, const AffineLoa
   for (std::thread& w : workers) w.join();
   for (const std::exception_ptr& e : errors)
     if (e) std::rethrow_exception(e);
-  if (progress && done == n) progress(n, n);
+  if (progress && reported < n) progress(n, n);
   // Gathered in grid order, so that the result does not depend on the thread count.
   bool warned_step = false, warned_rounding = false;
   for (std::size_t i = 0; i < n; ++i) {

@@ -31,3 +31,15 @@ target_compile_definitions(test_bad_corpus PRIVATE HDMM_CLI="$<TARGET_FILE:hdmm_
 add_dependencies(test_bad_corpus hdmm_cli)
 file(GLOB hdmm_bad_corpus CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/tests/data/bad/*")
 set_property(SOURCE test_bad_corpus.cpp APPEND PROPERTY OBJECT_DEPENDS ${hdmm_bad_corpus})
+
+hdmm_add_test(test_interrupt test_interrupt.cpp)
+target_compile_definitions(test_interrupt PRIVATE HDMM_CLI="$<TARGET_FILE:hdmm_cli>")
+add_dependencies(test_interrupt hdmm_cli)
+
+hdmm_add_test(test_safe_outputs test_safe_outputs.cpp)
+target_compile_definitions(test_safe_outputs PRIVATE HDMM_CLI="$<TARGET_FILE:hdmm_cli>")
+add_dependencies(test_safe_outputs hdmm_cli)
+
+hdmm_add_test(test_reproducible_outputs test_reproducible_outputs.cpp)
+target_compile_definitions(test_reproducible_outputs PRIVATE HDMM_CLI="$<TARGET_FILE:hdmm_cli>")
+add_dependencies(test_reproducible_outputs hdmm_cli)
