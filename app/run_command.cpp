@@ -11,8 +11,8 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
-#include <thread>
 #include <optional>
+#include <thread>
 
 #include "commands.hpp"
 #include "hdmm/io/efficiency_map_csv.hpp"
@@ -51,8 +51,8 @@ std::uintmax_t estimatedOutputBytes(const io::StudyInputs& in) {
   const double payloads = static_cast<double>(in.sweep.payloads_kg.size());
   double series = 0;
   for (const double m : in.sweep.payloads_kg)
-    series +=
-        std::count(in.sweep.series_payloads_kg.begin(), in.sweep.series_payloads_kg.end(), m) > 0;
+    series += std::any_of(in.sweep.series_payloads_kg.begin(), in.sweep.series_payloads_kg.end(),
+                          [m](double s) { return study::sameSweepPayload(m, s); });
   const double samples = motionSamples(in);
   const double stride = std::max(1.0, std::round(in.ik.sample_rate_hz / in.sweep.output_rate_hz));
   const double rows = std::ceil(samples / stride) + 1;

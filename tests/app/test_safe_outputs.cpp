@@ -109,32 +109,36 @@ TEST(SafeOutputs, ReadOnlyParentExits4) {
   fs::permissions(locked, fs::perms::owner_all);
 }
 
-// A duty cycle of 1e8 s at 1 kHz, every sample kept: the outputs would need tens of TB. Each
-// subcommand refuses before solving the motion (which would take days): exit 4, one line.
+// The longest duty cycle a config may ask for (1e7 samples: 1e4 s at 1 kHz), every sample
+// kept for 1,000 payloads: the outputs would need about 14 TB. `hdmm run` refuses before
+// solving the motion: exit 4, one line, nothing written. (kinematics and emla write one
+// series each, a few GB at most within the sample limit, so they cannot be driven past a
+// real disk here.)
 TEST(SafeOutputs, NotEnoughDiskExits4BeforeTheRun) {
   TempDir dir;
   std::string text = shortReferenceStudy();
-  text = replaced(text, "duration_s: 25.132741228718345", "duration_s: 1.0e8");
+  text = replaced(text, "duration_s: 25.132741228718345", "duration_s: 1.0e4");
   text = replaced(text, "output_rate_hz: 100 ", "output_rate_hz: 1000 ");
+  text = replaced(text, "payload_grid_kg: {from: 0, to: 200, step: 100}",
+                  "payload_grid_kg: {from: 0, to: 999, step: 1}");
+  std::string series = "series_payloads_kg: [0";
+  for (int m = 1; m < 1000; ++m) series += ", " + std::to_string(m);
+  text = replaced(text, "series_payloads_kg: [200]", series + "]");
   const fs::path study = dir.path() / "huge.yaml", out = dir.path() / "results";
   writeFile(study, text);
   struct statvfs info {};
   ASSERT_EQ(statvfs(dir.path().c_str(), &info), 0);
   const double free_bytes = static_cast<double>(info.f_bavail) * info.f_frsize;
   ASSERT_LT(free_bytes, 1e13) << "the test needs less than 10 TB free in " << dir.path();
-  for (const auto& args : everyCommand(study.string(), out)) {
-    if (args[0] == "emla-map") continue;  // no duty cycle: its outputs are at most a few GB
-    Process p(args, dir.path());
-    const std::optional<int> code = p.wait(std::chrono::seconds(120));
-    ASSERT_TRUE(code) << args[0] << " did not stop before the run";
-    EXPECT_EQ(*code, 4) << args[0] << ": " << p.err();
-    EXPECT_EQ(lineCount(p.err()), 1) << args[0] << ": " << p.err();
-    EXPECT_NE(p.err().find("the outputs need about"), std::string::npos) << p.err();
-    EXPECT_NE(p.err().find("MB free in"), std::string::npos) << p.err();
-    EXPECT_EQ(entries(dir.path()),
-              (std::vector<std::string>{"huge.yaml", "stderr.txt", "stdout.txt"}))
-        << args[0];
-  }
+  Process p(everyCommand(study.string(), out).front(), dir.path());
+  const std::optional<int> code = p.wait(std::chrono::seconds(120));
+  ASSERT_TRUE(code) << "run did not stop before the run";
+  EXPECT_EQ(*code, 4) << p.err();
+  EXPECT_EQ(lineCount(p.err()), 1) << p.err();
+  EXPECT_NE(p.err().find("the outputs need about"), std::string::npos) << p.err();
+  EXPECT_NE(p.err().find("MB free in"), std::string::npos) << p.err();
+  EXPECT_EQ(entries(dir.path()),
+            (std::vector<std::string>{"huge.yaml", "stderr.txt", "stdout.txt"}));
 }
 
 }  // namespace
