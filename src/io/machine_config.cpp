@@ -59,9 +59,12 @@ SpatialInertia<double> readInertial(const YamlReader& r, const SE3d& X_body_fram
   const Eigen::Vector3d c = r.vector3("com_m");
   const YamlReader in = r.child("inertia_kg_m2");
   in.expectKeys({"xx", "yy", "zz", "xy", "xz", "yz"});
+  // Read before the comma initializer: a throw inside it would destroy a half-filled one,
+  // whose destructor asserts (fuzz/README.md).
+  const double xx = in.number("xx"), yy = in.number("yy"), zz = in.number("zz");
+  const double xy = in.number("xy"), xz = in.number("xz"), yz = in.number("yz");
   Eigen::Matrix3d I;
-  I << in.number("xx"), in.number("xy"), in.number("xz"), in.number("xy"), in.number("yy"),
-      in.number("yz"), in.number("xz"), in.number("yz"), in.number("zz");
+  I << xx, xy, xz, xy, yy, yz, xz, yz, zz;
   Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(I);
   const Eigen::Vector3d p = eig.eigenvalues();
   const double tol = 1e-9 * p.cwiseAbs().maxCoeff();
