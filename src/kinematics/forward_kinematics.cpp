@@ -1,19 +1,22 @@
 #include "hdmm/kinematics/forward_kinematics.hpp"
 
+#include "hdmm/model/joint_transform.hpp"
 #include "hdmm/model/loop_closure.hpp"
-#include "hdmm/spatial/exp.hpp"
 #include "hdmm/spatial/twist.hpp"
 
 namespace hdmm {
 namespace {
 
 template <class S>
+void placeBody(const Model& model, Data<S>& data, int i) {
+  const Joint& j = model.joints[i];
+  data.liMi[i] = jointTransform<S>(j, data.y[i]);
+  data.oMi[i] = data.oMi[j.parent] * data.liMi[i];
+}
+
+template <class S>
 void placeBodies(const Model& model, Data<S>& data) {
-  for (int i = 1; i < model.nbodies(); ++i) {
-    const Joint& j = model.joints[i];
-    data.liMi[i] = j.placement.cast<S>() * expJoint<S>(j.screw, data.y[i]);
-    data.oMi[i] = data.oMi[j.parent] * data.liMi[i];
-  }
+  for (int i = 1; i < model.nbodies(); ++i) placeBody(model, data, i);
 }
 
 }  // namespace
@@ -40,17 +43,25 @@ void forwardKinematics(const Model& model, Data<S>& data, const VectorA<S>& q, c
 }
 
 template <class S>
+void tcpKinematics(const Model& model, Data<S>& data, const VectorA<S>& q, const VectorA<S>& qd) {
+  closeLoops(model, data, model.tcp_support, q, qd, VectorA<S>::Zero(q.size()).eval());
+  for (int i : model.tcp_support) placeBody(model, data, i);
+}
+
+template <class S>
 void treeKinematics(const Model& model, Data<S>& data) {
   placeBodies(model, data);
   data.v[0].setZero();
   data.a[0].setZero();
   for (int i = 1; i < model.nbodies(); ++i) {
     const Joint& j = model.joints[i];
-    const Vector6<S> S_i = j.screw.cast<S>();
-    const Vector6<S> vJ = S_i * data.yd[i];
-    data.v[i] = data.liMi[i].actInvMotion(data.v[j.parent]) + vJ;
-    data.a[i] = data.liMi[i].actInvMotion(data.a[j.parent]) + S_i * data.ydd[i] +
-                motionCross<S>(data.v[i], vJ);
+    withScrewKind(unitScrewIndex(j.screw), [&](auto K) {
+      data.v[i] = data.liMi[i].actInvMotion(data.v[j.parent]);
+      addJointMotion<K()>(j.screw, data.yd[i], data.v[i]);
+      data.a[i] = data.liMi[i].actInvMotion(data.a[j.parent]);
+      addCrossJointMotion<K()>(data.v[i], j.screw, data.yd[i], data.a[i]);
+      addJointMotion<K()>(j.screw, data.ydd[i], data.a[i]);
+    });
   }
 }
 
@@ -70,6 +81,9 @@ template void forwardKinematics(const Model&, Data<double>&, const VectorA<doubl
                                 const VectorA<double>&, const VectorA<double>&);
 template void forwardKinematics(const Model&, Data<Dual>&, const VectorA<Dual>&,
                                 const VectorA<Dual>&, const VectorA<Dual>&);
+template void tcpKinematics(const Model&, Data<double>&, const VectorA<double>&,
+                            const VectorA<double>&);
+template void tcpKinematics(const Model&, Data<Dual>&, const VectorA<Dual>&, const VectorA<Dual>&);
 template void treeKinematics(const Model&, Data<double>&);
 template void treeKinematics(const Model&, Data<Dual>&);
 template SE3<double> framePose(const Model&, const Data<double>&, int);

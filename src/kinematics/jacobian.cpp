@@ -10,15 +10,15 @@ void tcpJacobian(const Model& model, Data<S>& data, const VectorA<S>& qd) {
   const int n = model.nq();
   data.Js.setZero(6, n);
   data.Jsdot.setZero(6, n);
-  data.dAd[0].setZero();
+  // d/dt (Ad_{X_W,j} S_j) = ad_{V_parent} (Ad_{X_W,j} S_j), V_parent the spatial twist of
+  // parent(j) in W: the paper's dAd recursion (line 18) applied to S_j, without 6x6 products
+  // (its own term Ad ad_{S_j} S_j yd_j vanishes).
+  Vector6<S> V = Vector6<S>::Zero();  // tcp_support is a chain: the parent comes first
   for (int j : model.tcp_support) {
     const Joint& joint = model.joints[j];
-    const Vector6<S> S_j = joint.screw.cast<S>();
-    const Matrix6<S> Ad_Wj = data.oMi[j].Ad();
-    data.dAd[j] =
-        data.dAd[joint.parent] * data.liMi[j].Ad() + Ad_Wj * adMatrix<S>(S_j) * data.yd[j];
-    const Vector6<S> col = Ad_Wj * S_j;
-    const Vector6<S> coldot = data.dAd[j] * S_j;
+    const Vector6<S> col = data.oMi[j].actMotion(joint.screw.cast<S>());
+    const Vector6<S> coldot = motionCross<S>(V, col);
+    V += col * data.yd[j];
     const int a = joint.actuator;
     data.Js.col(a) += col * data.dy[j];
     data.Jsdot.col(a) += coldot * data.dy[j] + col * (data.ddy[j] * qd[a]);

@@ -46,42 +46,59 @@ double pinLength(const LoopTriangle& t, double theta_rad) {
   return std::sqrt(t.r_a_m * t.r_a_m + t.r_b_m * t.r_b_m - 2 * t.r_a_m * t.r_b_m * std::cos(psi));
 }
 
+namespace {
+
+// y_j, dy_j, ddy_j, yd_j, ydd_j of tree joint j; clears data.loops_closed on an open loop.
+template <class S>
+void closeLoop(const Model& model, Data<S>& data, int j, const VectorA<S>& q, const VectorA<S>& qd,
+               const VectorA<S>& qdd) {
+  const Joint& joint = model.joints[j];
+  const int a = joint.actuator;
+  const Actuator& act = model.actuators[a];
+  const S l = q[a] + act.offset_m;
+  Jet<S> jet{l, S(1), S(0)};
+  bool valid = true;
+  switch (joint.role) {
+    case JointRole::Direct:
+      break;
+    case JointRole::LinkAngle:
+      jet = linkAngle(act.triangle, l, valid);
+      break;
+    case JointRole::BarrelAngle:
+      jet = barrelAngle(act.triangle, l, valid);
+      break;
+    case JointRole::RodSlide:
+      jet.value = l - act.rod_frame_offset_m;
+      break;
+  }
+  if (!valid && data.loops_closed) {
+    data.loops_closed = false;
+    data.open_loop_actuator = a;
+  }
+  // y = f(q), yd = f' qd, ydd = f' qdd + f'' qd^2
+  data.y[j] = jet.value;
+  data.dy[j] = jet.d1;
+  data.ddy[j] = jet.d2;
+  data.yd[j] = jet.d1 * qd[a];
+  data.ydd[j] = jet.d1 * qdd[a] + jet.d2 * qd[a] * qd[a];
+}
+
+}  // namespace
+
 template <class S>
 void closeLoops(const Model& model, Data<S>& data, const VectorA<S>& q, const VectorA<S>& qd,
                 const VectorA<S>& qdd) {
   data.loops_closed = true;
   data.open_loop_actuator = -1;
-  for (int j = 1; j < model.nbodies(); ++j) {
-    const Joint& joint = model.joints[j];
-    const int a = joint.actuator;
-    const Actuator& act = model.actuators[a];
-    const S l = q[a] + act.offset_m;
-    Jet<S> jet{l, S(1), S(0)};
-    bool valid = true;
-    switch (joint.role) {
-      case JointRole::Direct:
-        break;
-      case JointRole::LinkAngle:
-        jet = linkAngle(act.triangle, l, valid);
-        break;
-      case JointRole::BarrelAngle:
-        jet = barrelAngle(act.triangle, l, valid);
-        break;
-      case JointRole::RodSlide:
-        jet.value = l - act.rod_frame_offset_m;
-        break;
-    }
-    if (!valid && data.loops_closed) {
-      data.loops_closed = false;
-      data.open_loop_actuator = a;
-    }
-    // y = f(q), yd = f' qd, ydd = f' qdd + f'' qd^2
-    data.y[j] = jet.value;
-    data.dy[j] = jet.d1;
-    data.ddy[j] = jet.d2;
-    data.yd[j] = jet.d1 * qd[a];
-    data.ydd[j] = jet.d1 * qdd[a] + jet.d2 * qd[a] * qd[a];
-  }
+  for (int j = 1; j < model.nbodies(); ++j) closeLoop(model, data, j, q, qd, qdd);
+}
+
+template <class S>
+void closeLoops(const Model& model, Data<S>& data, const std::vector<int>& joints,
+                const VectorA<S>& q, const VectorA<S>& qd, const VectorA<S>& qdd) {
+  data.loops_closed = true;
+  data.open_loop_actuator = -1;
+  for (int j : joints) closeLoop(model, data, j, q, qd, qdd);
 }
 
 template Jet<double> linkAngle(const LoopTriangle&, const double&, bool&);
@@ -92,5 +109,9 @@ template void closeLoops(const Model&, Data<double>&, const VectorA<double>&,
                          const VectorA<double>&, const VectorA<double>&);
 template void closeLoops(const Model&, Data<Dual>&, const VectorA<Dual>&, const VectorA<Dual>&,
                          const VectorA<Dual>&);
+template void closeLoops(const Model&, Data<double>&, const std::vector<int>&,
+                         const VectorA<double>&, const VectorA<double>&, const VectorA<double>&);
+template void closeLoops(const Model&, Data<Dual>&, const std::vector<int>&, const VectorA<Dual>&,
+                         const VectorA<Dual>&, const VectorA<Dual>&);
 
 }  // namespace hdmm

@@ -28,5 +28,10 @@ double pinLength(const LoopTriangle& tri, double theta_rad);
 template <class S>
 void closeLoops(const Model& model, Data<S>& data, const VectorA<S>& q, const VectorA<S>& qd,
                 const VectorA<S>& qdd);
+// The same for the listed joints only (e.g. Model::tcp_support, what the TCP Jacobian needs);
+// loops_closed then reports their loops alone, and the other joints keep their values.
+template <class S>
+void closeLoops(const Model& model, Data<S>& data, const std::vector<int>& joints,
+                const VectorA<S>& q, const VectorA<S>& qd, const VectorA<S>& qdd);
 
 }  // namespace hdmm

@@ -22,28 +22,36 @@ struct SE3 {
   Vector3<S> act(const Vector3<S>& x) const { return R * x + p; }
   Vector3<S> actInv(const Vector3<S>& x) const { return R.transpose() * (x - p); }
 
+  // The four actions below are written per component: they are the inner loops of the
+  // recursive algorithms, and Eigen's expressions on 3-blocks of 6-vectors compile poorly.
   Vector6<S> actMotion(const Vector6<S>& V) const {
     Vector6<S> out;
-    out.template tail<3>() = R * V.template tail<3>();
-    out.template head<3>() = R * V.template head<3>() + p.cross(out.template tail<3>());
+    rotate(V.data() + 3, out.data() + 3);
+    rotate(V.data(), out.data());
+    addCross(p.data(), out.data() + 3, out.data());
     return out;
   }
   Vector6<S> actInvMotion(const Vector6<S>& V) const {
     Vector6<S> out;
-    out.template tail<3>() = R.transpose() * V.template tail<3>();
-    out.template head<3>() = R.transpose() * (V.template head<3>() - p.cross(V.template tail<3>()));
+    S u[3] = {V[0], V[1], V[2]};
+    subCross(p.data(), V.data() + 3, u);
+    rotateInv(V.data() + 3, out.data() + 3);
+    rotateInv(u, out.data());
     return out;
   }
   Vector6<S> actForce(const Vector6<S>& F) const {
     Vector6<S> out;
-    out.template head<3>() = R * F.template head<3>();
-    out.template tail<3>() = R * F.template tail<3>() + p.cross(out.template head<3>());
+    rotate(F.data(), out.data());
+    rotate(F.data() + 3, out.data() + 3);
+    addCross(p.data(), out.data(), out.data() + 3);
     return out;
   }
   Vector6<S> actInvForce(const Vector6<S>& F) const {
     Vector6<S> out;
-    out.template head<3>() = R.transpose() * F.template head<3>();
-    out.template tail<3>() = R.transpose() * (F.template tail<3>() - p.cross(F.template head<3>()));
+    S u[3] = {F[3], F[4], F[5]};
+    subCross(p.data(), F.data(), u);
+    rotateInv(F.data(), out.data());
+    rotateInv(u, out.data() + 3);
     return out;
   }
 
@@ -67,6 +75,24 @@ struct SE3 {
   template <class T>
   SE3<T> cast() const {
     return SE3<T>{R.template cast<T>(), p.template cast<T>()};
+  }
+
+ private:
+  void rotate(const S* x, S* out) const {  // out = R x
+    for (int r = 0; r < 3; ++r) out[r] = R(r, 0) * x[0] + R(r, 1) * x[1] + R(r, 2) * x[2];
+  }
+  void rotateInv(const S* x, S* out) const {  // out = R^T x
+    for (int c = 0; c < 3; ++c) out[c] = R(0, c) * x[0] + R(1, c) * x[1] + R(2, c) * x[2];
+  }
+  static void addCross(const S* a, const S* b, S* out) {  // out += a × b
+    out[0] += a[1] * b[2] - a[2] * b[1];
+    out[1] += a[2] * b[0] - a[0] * b[2];
+    out[2] += a[0] * b[1] - a[1] * b[0];
+  }
+  static void subCross(const S* a, const S* b, S* out) {  // out -= a × b
+    out[0] -= a[1] * b[2] - a[2] * b[1];
+    out[1] -= a[2] * b[0] - a[0] * b[2];
+    out[2] -= a[0] * b[1] - a[1] * b[0];
   }
 };
 

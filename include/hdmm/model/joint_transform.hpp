@@ -1,0 +1,136 @@
+#pragma once
+// Joint transform X_{parent,i}(y) = placement_i exp([S_i] y) and the joint's motion S_i y,
+// specialised for the screws machines are built from: a revolute about a coordinate axis e_k
+// of the joint frame, through its origin (S = [0; e_k]), and a prismatic along one
+// (S = [e_k; 0]). Then
+//   revolute:  R = R_p Rot_k(y)  (two columns of R_p rotated, no 3x3 product),  p = p_p
+//   prismatic: R = R_p,  p = p_p + y R_p e_k
+// Every other screw takes the general product placement * expJoint(S, y).
+#include <cmath>
+#include <type_traits>
+
+#include "hdmm/model/model.hpp"
+#include "hdmm/spatial/exp.hpp"
+
+namespace hdmm {
+
+// Index of the single unit entry of a unit coordinate screw (0..2: prismatic along e_k,
+// 3..5: revolute about e_{k-3} through the origin), or -1 for any other screw.
+inline int unitScrewIndex(const Vector6<double>& screw) {
+  int k = -1;
+  for (int i = 0; i < 6; ++i) {
+    if (screw[i] == 0.0) continue;
+    if (screw[i] != 1.0 || k >= 0) return -1;
+    k = i;
+  }
+  return k;
+}
+
+// Calls f(std::integral_constant<int, K>) with K = k for a unit coordinate screw and -1
+// otherwise, so that the joint's own code is compiled with its axis known.
+template <class F>
+decltype(auto) withScrewKind(int k, F&& f) {
+  switch (k) {
+    case 0:
+      return f(std::integral_constant<int, 0>{});
+    case 1:
+      return f(std::integral_constant<int, 1>{});
+    case 2:
+      return f(std::integral_constant<int, 2>{});
+    case 3:
+      return f(std::integral_constant<int, 3>{});
+    case 4:
+      return f(std::integral_constant<int, 4>{});
+    case 5:
+      return f(std::integral_constant<int, 5>{});
+    default:
+      return f(std::integral_constant<int, -1>{});
+  }
+}
+
+// K = unitScrewIndex(joint.screw).
+template <int K, class S>
+SE3<S> jointTransform(const Joint& joint, const S& y) {
+  const Matrix3<double>& P = joint.placement.R;
+  SE3<S> X;
+  if constexpr (K >= 3) {
+    using std::cos;
+    using std::sin;
+    const S c = cos(y), s = sin(y);
+    constexpr int ax = K - 3, a = (ax + 1) % 3, b = (ax + 2) % 3;  // Rot: e_a -> c e_a + s e_b
+    for (int r = 0; r < 3; ++r) {
+      X.R(r, ax) = S(P(r, ax));
+      X.R(r, a) = c * P(r, a) + s * P(r, b);
+      X.R(r, b) = c * P(r, b) - s * P(r, a);
+      X.p[r] = S(joint.placement.p[r]);
+    }
+  } else if constexpr (K >= 0) {
+    for (int r = 0; r < 3; ++r) {
+      for (int col = 0; col < 3; ++col) X.R(r, col) = S(P(r, col));
+      X.p[r] = joint.placement.p[r] + P(r, K) * y;
+    }
+  } else {
+    X = joint.placement.cast<S>() * expJoint<S>(joint.screw, y);
+  }
+  return X;
+}
+
+template <class S>
+SE3<S> jointTransform(const Joint& joint, const S& y) {
+  return withScrewKind(unitScrewIndex(joint.screw),
+                       [&](auto K) { return jointTransform<K(), S>(joint, y); });
+}
+
+// out += S y (a twist or acceleration in the joint's frame).
+template <int K, class S>
+void addJointMotion(const Vector6<double>& screw, const S& y, Vector6<S>& out) {
+  if constexpr (K >= 0) {
+    out[K] += y;
+  } else {
+    for (int i = 0; i < 6; ++i) out[i] += screw[i] * y;
+  }
+}
+
+// out += V × (S y), the bracket of a twist with the joint motion (Coriolis term of a_i):
+// [w × v_J + v × w_J; w × w_J] (spatial/twist.hpp).
+template <int K, class S>
+void addCrossJointMotion(const Vector6<S>& V, const Vector6<double>& screw, const S& y,
+                         Vector6<S>& out) {
+  if constexpr (K >= 0) {
+    // x × (y e_c) = y (x_b e_a - x_a e_b), with (c, a, b) a cyclic order of the axes.
+    constexpr int c = K % 3, a = (c + 1) % 3, b = (c + 2) % 3;
+    constexpr int from = K >= 3 ? 0 : 3;  // v × w_J for a revolute, w × v_J for a prismatic
+    out[a] += y * V[from + b];
+    out[b] -= y * V[from + a];
+    if constexpr (K >= 3) {
+      out[3 + a] += y * V[3 + b];
+      out[3 + b] -= y * V[3 + a];
+    }
+  } else {
+    Vector6<S> vJ = Vector6<S>::Zero();
+    addJointMotion<K>(screw, y, vJ);
+    const Vector3<S> w = V.template tail<3>();
+    out.template head<3>() +=
+        w.cross(vJ.template head<3>()) + V.template head<3>().cross(vJ.template tail<3>());
+    out.template tail<3>() += w.cross(vJ.template tail<3>());
+  }
+}
+
+// S^T F: the joint force of the wrench F.
+template <int K, class S>
+S jointForce(const Vector6<double>& screw, const Vector6<S>& F) {
+  if constexpr (K >= 0) {
+    return F[K];
+  } else {
+    S out = screw[0] * F[0];
+    for (int i = 1; i < 6; ++i) out += screw[i] * F[i];
+    return out;
+  }
+}
+
+template <class S>
+S jointForce(const Vector6<double>& screw, const Vector6<S>& F) {
+  return withScrewKind(unitScrewIndex(screw), [&](auto K) { return jointForce<K()>(screw, F); });
+}
+
+}  // namespace hdmm
