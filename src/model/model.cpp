@@ -36,8 +36,8 @@ Data<S>::Data(const Model& model) {
   oMi.assign(n, SE3<S>::Identity());
   v.assign(n, Vector6<S>::Zero());
   a.assign(n, Vector6<S>::Zero());
+  a_g.assign(n, Vector6<S>::Zero());
   f.assign(n, Vector6<S>::Zero());
-  dAd.assign(n, Matrix6<S>::Zero());
   const int nq = model.nq();
   Js = Matrix6A<S>::Zero(6, nq);
   Jsdot = Matrix6A<S>::Zero(6, nq);
@@ -45,6 +45,7 @@ Data<S>::Data(const Model& model) {
   Jdot = Matrix3A<S>::Zero(3, nq);
   p_WT.setZero();
   actuator_force = VectorA<S>::Zero(nq);
+  if constexpr (!std::is_same_v<S, double>) plain.emplace_back(model);
 }
 
 template struct Data<double>;

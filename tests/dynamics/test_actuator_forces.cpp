@@ -65,6 +65,7 @@ TEST(ActuatorForces, StaticPayloadShareMatchesAMomentBalance) {
     const VectorA<double> f0 = data.actuator_force;
     rnea(model, data, q, zero, zero, m);
     const VectorA<double> df = data.actuator_force - f0;
+    forwardKinematics(model, data, q);  // the poses (RNEA works in body frames alone)
     const Eigen::Vector3d P = framePose(model, data, model.tcp_frame).p;
     const Eigen::Vector3d W = m * model.gravity_W;
     for (int a = 0; a < 2; ++a) {

@@ -5,8 +5,15 @@
 //   forward:  v_i, a_i as in forwardKinematics, with a_0 = [-g; 0]
 //             f_i = I_i a_i + v_i ×* I_i v_i
 //   backward: tau_i = S_i^T f_i,  f_parent += X_{parent,i}^{-*} f_i
-// Then the projection to actuator space by the loop-closure Jacobian G = dy/dq
-// (Featherstone, ch. 8): f = G^T tau, since only the actuators do work on the closed chains.
+// all in body frames, through the local transforms X_{parent,i} alone (no world poses: data.oMi
+// is not touched). Then the projection to actuator space by the loop-closure Jacobian
+// G = dy/dq (Featherstone, ch. 8): f = G^T tau, since only the actuators do work on the closed
+// chains.
+//
+// Workspace left in data: y..ddy, liMi, v, a_g (a_i - g), f. Exception: rnea<Dual> whose
+// q, qd, qdd carry no derivative (only the payload does: the payload study) runs the
+// kinematics in double and leaves them in data.plain[0]; it fills y..ddy, tau and
+// actuator_force of data itself.
 #include "hdmm/model/data.hpp"
 
 namespace hdmm {

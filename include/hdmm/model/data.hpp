@@ -1,6 +1,7 @@
 #pragma once
 // Preallocated workspace of the algorithms (Pinocchio's Data): sized once from a Model, so the
 // per-step computations never allocate. One Data per thread.
+#include <type_traits>
 #include <vector>
 
 #include "hdmm/model/model.hpp"
@@ -19,17 +20,22 @@ struct Data {
   int open_loop_actuator = -1;
 
   std::vector<SE3<S>> liMi;     // X_{parent(i), i}
-  std::vector<SE3<S>> oMi;      // X_{W, i}
+  std::vector<SE3<S>> oMi;      // X_{W, i} (forwardKinematics; RNEA needs no world poses)
   std::vector<Vector6<S>> v;    // body twist of i, in frame i
   std::vector<Vector6<S>> a;    // spatial acceleration of i, in frame i (no gravity)
+  std::vector<Vector6<S>> a_g;  // RNEA: a_i - g, gravity carried as the base acceleration
   std::vector<Vector6<S>> f;    // RNEA: wrench from parent(i) on i, in frame i
   std::vector<S> tau;           // RNEA: tree joint forces, N or N m
-  std::vector<Matrix6<S>> dAd;  // d/dt Ad_{X_W,i}, Algorithm 1 line 18
 
   Matrix6A<S> Js, Jsdot;      // spatial Jacobian of the TCP body and its derivative
   Matrix3A<S> J, Jdot;        // TCP linear-velocity Jacobian per actuator velocity
   Vector3<S> p_WT;            // TCP position
   VectorA<S> actuator_force;  // f_i, N (positive extends the actuator)
+
+  // rnea<Dual> whose kinematics carry no derivative (only the payload does, as in the payload
+  // study) runs them in double here: same values, a fraction of the cost. One element for
+  // S = Dual, none for S = double (a vector, as Data<double> is incomplete inside itself).
+  std::vector<Data<double>> plain;
 };
 
 extern template struct Data<double>;

@@ -17,8 +17,12 @@ struct SpatialInertia {
     const Matrix3<S> cx = skew<S>(c);
     return SpatialInertia{m, m * c, I_C - m * cx * cx};
   }
+  // I_O = -m [c]^2 = m (|c|^2 1 - c c^T).
   static SpatialInertia pointMass(const S& m, const Vector3<S>& c) {
-    return fromMassComInertia(m, c, Matrix3<S>::Zero());
+    const Vector3<S> h = m * c;
+    Matrix3<S> I_O = -(h * c.transpose());
+    I_O.diagonal().array() += h.dot(c);
+    return SpatialInertia{m, h, I_O};
   }
 
   Vector3<S> com() const { return h / mass; }
