@@ -5,6 +5,7 @@
 #include <Eigen/SVD>
 #include <cmath>
 #include <sstream>
+#include <utility>
 
 #include "hdmm/kinematics/forward_kinematics.hpp"
 #include "hdmm/kinematics/jacobian.hpp"
@@ -12,24 +13,47 @@
 namespace hdmm {
 namespace {
 
-using TaskMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 3, kMaxActuators>;
-using TaskVector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 3, 1>;
-using TaskSquare = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 3, 3>;
-using PinvMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxActuators, 3>;
+// Task-space sizes: T tracked axes, N actuators, fixed for the common machines (so that the
+// small products unroll) and Eigen::Dynamic otherwise.
+template <int T, int N>
+struct Sizes {
+  static constexpr int MT = T == Eigen::Dynamic ? 3 : T;
+  static constexpr int MN = N == Eigen::Dynamic ? kMaxActuators : N;
+  using Task = Eigen::Matrix<double, T, 1, 0, MT, 1>;
+  using TaskJ = Eigen::Matrix<double, T, N, 0, MT, MN>;
+  using Square = Eigen::Matrix<double, T, T, 0, MT, MT>;
+  using Pinv = Eigen::Matrix<double, N, T, 0, MN, MT>;
+  using Joints = Eigen::Matrix<double, N, 1, 0, MN, 1>;
+  using Axes = Eigen::Matrix<double, T, 3, 0, MT, 3>;
+};
+
+// Smallest and largest eigenvalue of a symmetric positive semi-definite Gram matrix.
+template <class Square>
+std::pair<double, double> eigenvalueRange(const Square& G) {
+  if constexpr (Square::RowsAtCompileTime == 2) {  // closed form
+    const double mean = 0.5 * (G(0, 0) + G(1, 1)), half = 0.5 * (G(0, 0) - G(1, 1));
+    const double r = std::sqrt(half * half + G(1, 0) * G(1, 0));
+    return {mean - r, mean + r};
+  } else {
+    Eigen::SelfAdjointEigenSolver<Square> eig(G, Eigen::EigenvaluesOnly);
+    return {eig.eigenvalues().minCoeff(), eig.eigenvalues().maxCoeff()};
+  }
+}
 
 // Damped pseudoinverse J+ = J^T (J J^T + lambda^2 I)^-1 with the damping of Maciejewski and
 // Klein: lambda^2 = lambda_max^2 (1 - (sigma_min / eps)^2) once sigma_min < eps.
+template <int T, int N>
 struct DampedPinv {
-  PinvMatrix pinv;
-  TaskSquare inv_gram;  // (J J^T + lambda^2 I)^-1
+  using Z = Sizes<T, N>;
+  typename Z::Pinv pinv;
+  typename Z::Square inv_gram;  // (J J^T + lambda^2 I)^-1
   double condition = 1;
   double sigma_min = 0;
 
-  void compute(const TaskMatrix& J, const IkOptions& o) {
-    const TaskSquare gram = J * J.transpose();
-    Eigen::SelfAdjointEigenSolver<TaskSquare> eig(gram, Eigen::EigenvaluesOnly);
-    const double lmin = std::max(eig.eigenvalues().minCoeff(), 0.0);
-    const double lmax = std::max(eig.eigenvalues().maxCoeff(), 0.0);
+  void compute(const typename Z::TaskJ& J, const IkOptions& o) {
+    const typename Z::Square gram = J * J.transpose();
+    const auto [lo, hi] = eigenvalueRange(gram);
+    const double lmin = std::max(lo, 0.0), lmax = std::max(hi, 0.0);
     sigma_min = std::sqrt(lmin);
     condition = sigma_min > 0 ? std::sqrt(lmax) / sigma_min : INFINITY;
     double lambda2 = 0;
@@ -37,71 +61,96 @@ struct DampedPinv {
       const double r = sigma_min / o.damping_threshold;
       lambda2 = o.damping_max * o.damping_max * (1 - r * r);
     }
-    const TaskSquare damped = gram + lambda2 * TaskSquare::Identity(gram.rows(), gram.cols());
-    inv_gram = damped.ldlt().solve(TaskSquare::Identity(gram.rows(), gram.cols()));
+    typename Z::Square damped = gram;
+    damped.diagonal().array() += lambda2;
+    inv_gram = damped.ldlt().solve(Z::Square::Identity(gram.rows(), gram.cols()));
     pinv = J.transpose() * inv_gram;
   }
 };
 
+// Undamped SVD pseudoinverse for the paper mode.
+template <int T, int N>
+typename Sizes<T, N>::Pinv svdPinv(const typename Sizes<T, N>::TaskJ& J, double& condition) {
+  Eigen::JacobiSVD<typename Sizes<T, N>::TaskJ> svd(J, Eigen::ComputeFullU | Eigen::ComputeFullV);
+  const auto& s = svd.singularValues();
+  condition = s.minCoeff() > 0 ? s.maxCoeff() / s.minCoeff() : INFINITY;
+  const double tol = 1e-12 * s.maxCoeff();
+  typename Sizes<T, N>::Pinv P = Sizes<T, N>::Pinv::Zero(J.cols(), J.rows());
+  for (int i = 0; i < s.size(); ++i)
+    if (s[i] > tol) P += svd.matrixV().col(i) * svd.matrixU().col(i).transpose() / s[i];
+  return P;
+}
+
+// The kinematics and the qdd of the selected mode at a state (t, q, qd).
+template <int T, int N>
 class Evaluator {
  public:
-  Evaluator(const Model& model, const Trajectory& trajectory, const IkOptions& options)
-      : model_(model), traj_(trajectory), o_(options), data_(model) {}
+  using Z = Sizes<T, N>;
+  using Joints = typename Z::Joints;
 
-  // Kinematics at (q, qd): TCP pose, J, Jdot, and the task quantities.
-  void kinematics(const VectorA<double>& q, const VectorA<double>& qd) {
-    forwardKinematics(model_, data_, q, qd);
-    tcpJacobian(model_, data_, qd);
-    Jt_ = o_.task_axes * data_.J;
-    Jtdot_ = o_.task_axes * data_.Jdot;
+  Evaluator(const Model& model, const Trajectory& trajectory, const IkOptions& options)
+      : model_(model), traj_(trajectory), o_(options), axes_(options.task_axes), data_(model) {}
+
+  // Kinematics at (q, qd): TCP pose, J, Jdot, and the task quantities. all_bodies: every loop
+  // and pose (what the limit checks read), else the TCP's support path alone (RK4 stages).
+  void kinematics(const Joints& q, const Joints& qd, bool all_bodies) {
+    const VectorA<double> qa = q, qda = qd;
+    if (all_bodies)
+      forwardKinematics(model_, data_, qa, qda);
+    else
+      tcpKinematics(model_, data_, qa, qda);
+    tcpJacobian(model_, data_, qda);
+    if constexpr (N == Eigen::Dynamic) {
+      Jt_ = axes_ * data_.J;
+      Jtdot_ = axes_ * data_.Jdot;
+    } else {
+      Jt_ = axes_ * Eigen::Map<const Eigen::Matrix<double, 3, N>>(data_.J.data());
+      Jtdot_ = axes_ * Eigen::Map<const Eigen::Matrix<double, 3, N>>(data_.Jdot.data());
+    }
     pinv_.compute(Jt_, o_);
   }
 
-  // qdd of the selected mode at (t, q, qd); kinematics() must have been called at (q, qd).
-  VectorA<double> acceleration(double t, const VectorA<double>& q, const VectorA<double>& qd) {
-    (void)q;
-    const TcpSample r = traj_.sample(t);
-    const TaskVector xdd = o_.task_axes * r.a_WT_m_s2;
-    if (o_.mode == IkMode::Paper) return pinv_.pinv * (xdd - Jtdot_ * qd);
-    const TaskVector e = o_.task_axes * (r.p_WT_m - data_.p_WT);
-    const TaskVector edot = o_.task_axes * r.v_WT_m_s - Jt_ * qd;
-    const TaskVector cmd = xdd + o_.kd_1_s * edot + o_.kp_1_s2 * e - Jtdot_ * qd;
-    const int n = model_.nq();
-    const MatrixA<double> N = MatrixA<double>::Identity(n, n) - pinv_.pinv * Jt_;
-    const VectorA<double> null_rate =
-        Jtdot_.transpose() * (pinv_.inv_gram * (Jt_ * qd)) - o_.null_damping_1_s * qd;
-    return pinv_.pinv * cmd + N * null_rate;
+  // The reference at t; the RK4 stages ask twice for t + h/2, and each sample twice for t.
+  const TcpSample& reference(double t) {
+    if (t != ref_t_) ref_ = traj_.sample(t), ref_t_ = t;
+    return ref_;
   }
 
-  VectorA<double> rate(double t, const VectorA<double>& q, const VectorA<double>& qd) {
-    kinematics(q, qd);
-    return acceleration(t, q, qd);
+  // qdd of the Clik mode at (t, q, qd); kinematics() must have been called at (q, qd).
+  Joints acceleration(double t, const Joints& qd) {
+    const TcpSample& r = reference(t);
+    using Task = typename Z::Task;
+    const Task e = axes_ * (r.p_WT_m - data_.p_WT);
+    const Task edot = axes_ * r.v_WT_m_s - Jt_ * qd;
+    const Task cmd = axes_ * r.a_WT_m_s2 + o_.kd_1_s * edot + o_.kp_1_s2 * e - Jtdot_ * qd;
+    // N r = r - J+ (J r), N = I - J+ J never formed.
+    const Joints null_rate =
+        Jtdot_.transpose() * (pinv_.inv_gram * (Jt_ * qd)) - o_.null_damping_1_s * qd;
+    return pinv_.pinv * cmd + (null_rate - pinv_.pinv * (Jt_ * null_rate));
+  }
+
+  Joints rate(double t, const Joints& q, const Joints& qd) {
+    kinematics(q, qd, false);
+    return acceleration(t, qd);
   }
 
   const Data<double>& data() const { return data_; }
-  const DampedPinv& pinv() const { return pinv_; }
-  const TaskMatrix& taskJacobian() const { return Jt_; }
+  const DampedPinv<T, N>& pinv() const { return pinv_; }
+  const typename Z::TaskJ& taskJacobian() const { return Jt_; }
+  const typename Z::TaskJ& taskJacobianDot() const { return Jtdot_; }
+  const typename Z::Axes& axes() const { return axes_; }
 
  private:
   const Model& model_;
   const Trajectory& traj_;
   const IkOptions& o_;
+  const typename Z::Axes axes_;
   Data<double> data_;
-  TaskMatrix Jt_, Jtdot_;
-  DampedPinv pinv_;
+  typename Z::TaskJ Jt_, Jtdot_;
+  DampedPinv<T, N> pinv_;
+  double ref_t_ = NAN;
+  TcpSample ref_;
 };
-
-// Undamped SVD pseudoinverse for the paper mode.
-PinvMatrix svdPinv(const TaskMatrix& J, double& condition) {
-  Eigen::JacobiSVD<TaskMatrix> svd(J, Eigen::ComputeFullU | Eigen::ComputeFullV);
-  const auto& s = svd.singularValues();
-  condition = s.minCoeff() > 0 ? s.maxCoeff() / s.minCoeff() : INFINITY;
-  const double tol = 1e-12 * s.maxCoeff();
-  PinvMatrix P = PinvMatrix::Zero(J.cols(), J.rows());
-  for (int i = 0; i < s.size(); ++i)
-    if (s[i] > tol) P += svd.matrixV().col(i) * svd.matrixU().col(i).transpose() / s[i];
-  return P;
-}
 
 // First violated limit at this sample, or Ok.
 IkStatus checkLimits(const Model& model, const Data<double>& data, const VectorA<double>& q,
@@ -134,15 +183,151 @@ IkStatus checkLimits(const Model& model, const Data<double>& data, const VectorA
 
 }  // namespace
 
+struct IkStepper::Impl {
+  Impl(const Model& m, const IkOptions& options)
+      : model(m), o(options), h(1.0 / options.sample_rate_hz), last(0) {}
+  virtual ~Impl() = default;
+  virtual bool start() = 0;
+  virtual IkStatus sample(IkSample& s, IkResult& res) = 0;
+  virtual void advance() = 0;
+  virtual const Data<double>& data() const = 0;
+
+  const Model& model;
+  const IkOptions& o;
+  double h;
+  long last;
+  long k = 0;
+};
+
+namespace {
+
+template <int T, int N>
+struct Stepper final : IkStepper::Impl {
+  using Joints = typename Sizes<T, N>::Joints;
+
+  Stepper(const Model& m, const Trajectory& trajectory, const IkOptions& options)
+      : Impl(m, options), traj(trajectory), ev(m, trajectory, options) {
+    last = std::lround(std::floor(trajectory.duration_s() * options.sample_rate_hz + 1e-9));
+  }
+
+  bool start() override {
+    const int n = model.nq();
+    k = 0;
+    VectorA<double> q0 =
+        o.initial_guess_m.size() == n ? o.initial_guess_m : VectorA<double>::Zero(n);
+    if (o.initial_guess_m.size() != n)
+      for (int a = 0; a < n; ++a)
+        q0[a] = 0.5 * (model.actuators[a].stroke_lower_m + model.actuators[a].stroke_upper_m);
+    if (!solveTcpPosition(model, o, traj.sample(0).p_WT_m, q0)) return false;
+    q = q0;
+    ev.kinematics(q, Joints::Zero(n), true);
+    qd = ev.pinv().pinv * (ev.axes() * traj.sample(0).v_WT_m_s);
+    return true;
+  }
+
+  IkStatus sample(IkSample& s, IkResult& res) override {
+    const double t = static_cast<double>(k) * h;
+    const TcpSample r = ev.reference(t);
+    s.t_s = t;
+    s.x_ref_m = r.p_WT_m;
+    s.v_ref_m_s = r.v_WT_m_s;
+    s.a_ref_m_s2 = r.a_WT_m_s2;
+    double condition = 1;
+    if (o.mode == IkMode::Paper) {
+      ev.kinematics(q, qd, true);
+      // Dynamic sizes: not a hot path, and fixed-size JacobiSVD trips -Wmaybe-uninitialized.
+      using D = Sizes<Eigen::Dynamic, Eigen::Dynamic>;
+      const typename Sizes<T, N>::Pinv P =
+          svdPinv<Eigen::Dynamic, Eigen::Dynamic>(D::TaskJ(ev.taskJacobian()), condition);
+      qd = P * (ev.axes() * r.v_WT_m_s);
+      ev.kinematics(q, qd, true);  // Jdot(q, qd) at the new rate (line 9)
+      qdd = P * (ev.axes() * r.a_WT_m_s2 - ev.taskJacobianDot() * qd);
+    } else {
+      ev.kinematics(q, qd, true);
+      qdd = ev.acceleration(t, qd);
+      condition = ev.pinv().condition;
+    }
+    const Data<double>& d = ev.data();
+    s.q_m = q;
+    s.qd_m_s = qd;
+    s.qdd_m_s2 = qdd;
+    s.x_m = d.p_WT;
+    s.v_m_s = d.J * qd;
+    s.a_m_s2 = d.J * qdd + d.Jdot * qd;
+    s.condition = condition;
+    res.max_condition = std::max(res.max_condition, condition);
+    const double err = (ev.axes() * (s.x_ref_m - s.x_m)).norm();
+    res.max_tracking_error_m = std::max(res.max_tracking_error_m, err);
+
+    IkStatus st = checkLimits(model, d, s.q_m, res);
+    if (st == IkStatus::Ok && !(condition < o.max_condition)) {
+      st = IkStatus::Singular;
+      res.value = condition;
+      res.limit = o.max_condition;
+    }
+    if (st == IkStatus::Ok && !(err < o.max_tracking_error_m)) {
+      st = IkStatus::TrackingLost;
+      res.value = err;
+      res.limit = o.max_tracking_error_m;
+    }
+    return st;
+  }
+
+  void advance() override {
+    const double t = static_cast<double>(k) * h;
+    ++k;
+    if (o.mode == IkMode::Paper) {
+      q += h * qd;
+      return;
+    }
+    // Classical RK4 on (q, qd); k1 is the qdd of the current sample.
+    const Joints q2 = q + 0.5 * h * qd, v2 = qd + 0.5 * h * qdd;
+    const Joints k2a = ev.rate(t + 0.5 * h, q2, v2);
+    const Joints q3 = q + 0.5 * h * v2, v3 = qd + 0.5 * h * k2a;
+    const Joints k3a = ev.rate(t + 0.5 * h, q3, v3);
+    const Joints q4 = q + h * v3, v4 = qd + h * k3a;
+    const Joints k4a = ev.rate(t + h, q4, v4);
+    q += h / 6.0 * (qd + 2.0 * v2 + 2.0 * v3 + v4);
+    qd += h / 6.0 * (qdd + 2.0 * k2a + 2.0 * k3a + k4a);
+  }
+
+  const Data<double>& data() const override { return ev.data(); }
+
+  const Trajectory& traj;
+  Evaluator<T, N> ev;
+  Joints q, qd, qdd;
+};
+
+}  // namespace
+
+IkStepper::IkStepper(const Model& model, const Trajectory& trajectory, const IkOptions& options) {
+  const long rows = options.task_axes.rows();
+  if (rows == 2 && model.nq() == 3)
+    impl_ = std::make_unique<Stepper<2, 3>>(model, trajectory, options);
+  else if (rows == 3 && model.nq() == 3)
+    impl_ = std::make_unique<Stepper<3, 3>>(model, trajectory, options);
+  else
+    impl_ = std::make_unique<Stepper<Eigen::Dynamic, Eigen::Dynamic>>(model, trajectory, options);
+}
+
+IkStepper::~IkStepper() = default;
+bool IkStepper::start() { return impl_->start(); }
+IkStatus IkStepper::sample(IkSample& s, IkResult& res) { return impl_->sample(s, res); }
+void IkStepper::advance() { impl_->advance(); }
+long IkStepper::index() const { return impl_->k; }
+long IkStepper::lastIndex() const { return impl_->last; }
+const Data<double>& IkStepper::data() const { return impl_->data(); }
+
 bool solveTcpPosition(const Model& model, const IkOptions& options, const Eigen::Vector3d& x_W,
                       VectorA<double>& q) {
+  using Z = Sizes<Eigen::Dynamic, Eigen::Dynamic>;
   Data<double> data(model);
   const VectorA<double> zero = VectorA<double>::Zero(model.nq());
-  DampedPinv pinv;
+  DampedPinv<Eigen::Dynamic, Eigen::Dynamic> pinv;
   for (int it = 0; it < 200; ++it) {
     forwardKinematics(model, data, q);
     tcpJacobian(model, data, zero);
-    const TaskVector e = options.task_axes * (x_W - data.p_WT);
+    const Z::Task e = options.task_axes * (x_W - data.p_WT);
     if (e.norm() < 1e-13) return data.loops_closed;
     pinv.compute(options.task_axes * data.J, options);
     VectorA<double> step = pinv.pinv * e;
@@ -156,88 +341,23 @@ bool solveTcpPosition(const Model& model, const IkOptions& options, const Eigen:
 IkResult solveInverseKinematics(const Model& model, const Trajectory& trajectory,
                                 const IkOptions& o) {
   IkResult res;
-  const int n = model.nq();
-  const double h = 1.0 / o.sample_rate_hz;
-  const long steps = std::lround(std::floor(trajectory.duration_s() * o.sample_rate_hz + 1e-9));
-  res.samples.reserve(static_cast<std::size_t>(steps + 1));
-
-  VectorA<double> q = o.initial_guess_m.size() == n ? o.initial_guess_m : VectorA<double>::Zero(n);
-  if (o.initial_guess_m.size() != n)
-    for (int a = 0; a < n; ++a)
-      q[a] = 0.5 * (model.actuators[a].stroke_lower_m + model.actuators[a].stroke_upper_m);
-  if (!solveTcpPosition(model, o, trajectory.sample(0).p_WT_m, q)) {
+  IkStepper stepper(model, trajectory, o);
+  res.samples.reserve(static_cast<std::size_t>(stepper.lastIndex() + 1));
+  if (!stepper.start()) {
     res.status = IkStatus::InitialPoseNotFound;
     return res;
   }
-  Evaluator ev(model, trajectory, o);
-  ev.kinematics(q, VectorA<double>::Zero(n));
-  VectorA<double> qd = ev.pinv().pinv * (o.task_axes * trajectory.sample(0).v_WT_m_s);
-
-  for (long k = 0; k <= steps; ++k) {
-    const double t = static_cast<double>(k) * h;
-    const TcpSample r = trajectory.sample(t);
+  for (;;) {
     IkSample s;
-    s.t_s = t;
-    s.x_ref_m = r.p_WT_m;
-    s.v_ref_m_s = r.v_WT_m_s;
-    s.a_ref_m_s2 = r.a_WT_m_s2;
-    VectorA<double> qdd;
-    double condition = 1;
-    if (o.mode == IkMode::Paper) {
-      ev.kinematics(q, qd);
-      const PinvMatrix P = svdPinv(ev.taskJacobian(), condition);
-      qd = P * (o.task_axes * r.v_WT_m_s);
-      ev.kinematics(q, qd);  // Jdot(q, qd) at the new rate (line 9)
-      qdd = P * (o.task_axes * r.a_WT_m_s2 - (o.task_axes * ev.data().Jdot) * qd);
-    } else {
-      qdd = ev.rate(t, q, qd);
-      condition = ev.pinv().condition;
-    }
-    const Data<double>& d = ev.data();
-    s.q_m = q;
-    s.qd_m_s = qd;
-    s.qdd_m_s2 = qdd;
-    s.x_m = d.p_WT;
-    s.v_m_s = d.J * qd;
-    s.a_m_s2 = d.J * qdd + d.Jdot * qd;
-    s.condition = condition;
-    res.max_condition = std::max(res.max_condition, condition);
-    const double err = (o.task_axes * (s.x_ref_m - s.x_m)).norm();
-    res.max_tracking_error_m = std::max(res.max_tracking_error_m, err);
-
-    IkStatus st = checkLimits(model, d, q, res);
-    if (st == IkStatus::Ok && !(condition < o.max_condition)) {
-      st = IkStatus::Singular;
-      res.value = condition;
-      res.limit = o.max_condition;
-    }
-    if (st == IkStatus::Ok && !(err < o.max_tracking_error_m)) {
-      st = IkStatus::TrackingLost;
-      res.value = err;
-      res.limit = o.max_tracking_error_m;
-    }
+    const IkStatus st = stepper.sample(s, res);
     if (st != IkStatus::Ok) {
       res.status = st;
-      res.t_fail_s = t;
+      res.t_fail_s = s.t_s;
       return res;
     }
     res.samples.push_back(std::move(s));
-    if (k == steps) break;
-
-    if (o.mode == IkMode::Paper) {
-      q += h * qd;
-      continue;
-    }
-    // Classical RK4 on (q, qd); k1 is the qdd already computed at this sample.
-    const VectorA<double> k1v = qd, k1a = qdd;
-    const VectorA<double> q2 = q + 0.5 * h * k1v, v2 = qd + 0.5 * h * k1a;
-    const VectorA<double> k2a = ev.rate(t + 0.5 * h, q2, v2);
-    const VectorA<double> q3 = q + 0.5 * h * v2, v3 = qd + 0.5 * h * k2a;
-    const VectorA<double> k3a = ev.rate(t + 0.5 * h, q3, v3);
-    const VectorA<double> q4 = q + h * v3, v4 = qd + h * k3a;
-    const VectorA<double> k4a = ev.rate(t + h, q4, v4);
-    q += h / 6.0 * (k1v + 2.0 * v2 + 2.0 * v3 + v4);
-    qd += h / 6.0 * (k1a + 2.0 * k2a + 2.0 * k3a + k4a);
+    if (stepper.index() == stepper.lastIndex()) break;
+    stepper.advance();
   }
   return res;
 }

@@ -12,6 +12,7 @@
 //
 // Paper. Algorithm 1 as printed: qd = J+ xd_r, Euler update of q, qdd = J+ (xdd_r - Jdot qd)
 // (line 9's bracket placed where the dimensions require it), no feedback, no null-space term.
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -69,6 +70,33 @@ struct IkResult {
 
 IkResult solveInverseKinematics(const Model& model, const Trajectory& trajectory,
                                 const IkOptions& options);
+
+// The integrator of solveInverseKinematics, one sample at a time (the whole-trajectory solver
+// is a loop over it; benchmarks step it alone). Sample k is at t = k / sample_rate_hz.
+class IkStepper {
+ public:
+  IkStepper(const Model& model, const Trajectory& trajectory, const IkOptions& options);
+  ~IkStepper();
+  IkStepper(const IkStepper&) = delete;
+  IkStepper& operator=(const IkStepper&) = delete;
+
+  // Back to sample 0: the initial pose search and rate; false if no strokes reach the start.
+  bool start();
+  // Evaluates the current sample into s (the kinematics at (q, qd) stay in data(): TCP pose, J,
+  // Jdot); returns the first limit it violates, with its details in res, or Ok.
+  IkStatus sample(IkSample& s, IkResult& res);
+  // Integrates (q, qd) to the next sample: RK4 in Clik mode, Euler in Paper mode.
+  void advance();
+
+  long index() const;      // the current sample
+  long lastIndex() const;  // the trajectory's final sample
+  const Data<double>& data() const;
+
+  struct Impl;
+
+ private:
+  std::unique_ptr<Impl> impl_;
+};
 
 // One-line description of a failed run, naming the time, the actuator or joint and the limit.
 std::string describe(const Model& model, const IkResult& result);
