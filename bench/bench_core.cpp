@@ -1,5 +1,7 @@
-// Core per-step costs on the reference machine: RNEA with actuator bodies and projection, the
-// TCP Jacobian with its derivative, and one whole CLIK trajectory (8 pi s at 1 kHz).
+// Core per-step costs on the reference machine: RNEA with actuator bodies and projection (in
+// double, and in dual numbers as the payload study runs it), the TCP Jacobian with its
+// derivative, one CLIK step, the whole per-step pipeline, and one whole CLIK trajectory
+// (8 pi s at 1 kHz).
 #include <benchmark/benchmark.h>
 
 #include <random>
@@ -52,6 +54,82 @@ void BM_TcpJacobianAndDerivative(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_TcpJacobianAndDerivative);
+
+// As study::affineLoads: strokes cast to Dual (no derivative), payload seeded d/dm = 1.
+void rneaDual(const Fixture& f, hdmm::Data<hdmm::Dual>& data, const hdmm::IkSample& s) {
+  using hdmm::Dual;
+  const Dual unit_payload(0.0, Eigen::Matrix<double, 1, 1>(1.0));
+  hdmm::rnea<Dual>(f.model, data, s.q_m.cast<Dual>(), s.qd_m_s.cast<Dual>(),
+                   s.qdd_m_s2.cast<Dual>(), unit_payload);
+}
+
+void BM_RneaDualWithActuatorBodies(benchmark::State& state) {
+  const Fixture& f = fixture();
+  hdmm::Data<hdmm::Dual> data(f.model);
+  std::size_t k = 0;
+  for (auto _ : state) {
+    rneaDual(f, data, f.motion.samples[k++ % f.motion.samples.size()]);
+    benchmark::DoNotOptimize(data.actuator_force);
+  }
+}
+BENCHMARK(BM_RneaDualWithActuatorBodies);
+
+void BM_ProjectToActuators(benchmark::State& state) {
+  const Fixture& f = fixture();
+  hdmm::Data<hdmm::Dual> data(f.model);
+  rneaDual(f, data, f.motion.samples[0]);
+  for (auto _ : state) {
+    hdmm::projectToActuators(f.model, data);
+    benchmark::DoNotOptimize(data.actuator_force);
+  }
+}
+BENCHMARK(BM_ProjectToActuators);
+
+// One CLIK sample (FK, J, Jdot, damped pseudoinverse, qdd, limit checks) and its RK4 advance
+// (three more J, Jdot and qdd evaluations), as solveInverseKinematics runs them.
+void BM_ClikStep(benchmark::State& state) {
+  const Fixture& f = fixture();
+  hdmm::IkStepper stepper(f.model, *f.trajectory, f.options);
+  hdmm::IkResult res;
+  hdmm::IkSample s;
+  if (!stepper.start()) state.SkipWithError("no initial pose");
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(stepper.sample(s, res));
+    if (stepper.index() == stepper.lastIndex()) {
+      state.PauseTiming();
+      stepper.start();
+      state.ResumeTiming();
+    } else {
+      stepper.advance();
+    }
+  }
+}
+BENCHMARK(BM_ClikStep);
+
+// The whole per-step pipeline: the CLIK sample and RK4 advance (with the TCP J and Jdot), the
+// RNEA with actuator bodies in dual numbers (f0 and df/dm at once) and the projection to
+// actuator forces.
+void BM_PerStepPipeline(benchmark::State& state) {
+  const Fixture& f = fixture();
+  hdmm::IkStepper stepper(f.model, *f.trajectory, f.options);
+  hdmm::Data<hdmm::Dual> dual(f.model);
+  hdmm::IkResult res;
+  hdmm::IkSample s;
+  if (!stepper.start()) state.SkipWithError("no initial pose");
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(stepper.sample(s, res));
+    rneaDual(f, dual, s);
+    benchmark::DoNotOptimize(dual.actuator_force);
+    if (stepper.index() == stepper.lastIndex()) {
+      state.PauseTiming();
+      stepper.start();
+      state.ResumeTiming();
+    } else {
+      stepper.advance();
+    }
+  }
+}
+BENCHMARK(BM_PerStepPipeline);
 
 void BM_ClikWholeSpiral(benchmark::State& state) {
   const Fixture& f = fixture();

@@ -10,8 +10,9 @@ namespace {
 template <class S>
 void placeBody(const Model& model, Data<S>& data, int i) {
   const Joint& j = model.joints[i];
-  data.liMi[i] = jointTransform<S>(j, data.y[i]);
-  data.oMi[i] = data.oMi[j.parent] * data.liMi[i];
+  const SE3<S> X = jointTransform<S>(j, data.y[i]);
+  data.liMi[i] = X;
+  data.oMi[i] = data.oMi[j.parent] * X;
 }
 
 template <class S>

@@ -63,7 +63,11 @@ struct DampedPinv {
     }
     typename Z::Square damped = gram;
     damped.diagonal().array() += lambda2;
-    inv_gram = damped.ldlt().solve(Z::Square::Identity(gram.rows(), gram.cols()));
+    if constexpr (T == Eigen::Dynamic)
+      inv_gram = damped.ldlt().solve(Z::Square::Identity(gram.rows(), gram.cols()));
+    else
+      inv_gram = damped.inverse();  // closed-form cofactors for 2x2, 3x3
+
     pinv = J.transpose() * inv_gram;
   }
 };

@@ -1,7 +1,7 @@
 #include "hdmm/kinematics/jacobian.hpp"
 
 #include "hdmm/kinematics/forward_kinematics.hpp"
-#include "hdmm/spatial/twist.hpp"
+#include "hdmm/model/joint_transform.hpp"
 
 namespace hdmm {
 
@@ -13,15 +13,37 @@ void tcpJacobian(const Model& model, Data<S>& data, const VectorA<S>& qd) {
   // d/dt (Ad_{X_W,j} S_j) = ad_{V_parent} (Ad_{X_W,j} S_j), V_parent the spatial twist of
   // parent(j) in W: the paper's dAd recursion (line 18) applied to S_j, without 6x6 products
   // (its own term Ad ad_{S_j} S_j yd_j vanishes).
-  Vector6<S> V = Vector6<S>::Zero();  // tcp_support is a chain: the parent comes first
+  // On 3-vector halves: col = [v; w], V = [vV; wV], coldot = [wV × v + vV × w; wV × w].
+  Vector3<S> vV = Vector3<S>::Zero(), wV = Vector3<S>::Zero();  // the parent comes first
   for (int j : model.tcp_support) {
     const Joint& joint = model.joints[j];
-    const Vector6<S> col = data.oMi[j].actMotion(joint.screw.cast<S>());
-    const Vector6<S> coldot = motionCross<S>(V, col);
-    V += col * data.yd[j];
+    const SE3<S>& X = data.oMi[j];
+    Vector3<S> v, w;
+    withScrewKind(unitScrewIndex(joint.screw), [&](auto K) {
+      if constexpr (K() >= 3) {  // a revolute about the body frame's axis e_c through its origin
+        w = X.R.col(K() - 3);
+        v = X.p.cross(w);
+      } else if constexpr (K() >= 0) {
+        v = X.R.col(K());
+        w.setZero();
+      } else {
+        const Vector6<S> col = X.actMotion(joint.screw.cast<S>());
+        v = col.template head<3>(), w = col.template tail<3>();
+      }
+    });
+    const Vector3<S> vdot = wV.cross(v) + vV.cross(w), wdot = wV.cross(w);
+    const S& yd = data.yd[j];
+    vV += v * yd;
+    wV += w * yd;
     const int a = joint.actuator;
-    data.Js.col(a) += col * data.dy[j];
-    data.Jsdot.col(a) += coldot * data.dy[j] + col * (data.ddy[j] * qd[a]);
+    const S& dy = data.dy[j];
+    const S ddq = data.ddy[j] * qd[a];
+    for (int r = 0; r < 3; ++r) {
+      data.Js(r, a) += v[r] * dy;
+      data.Js(r + 3, a) += w[r] * dy;
+      data.Jsdot(r, a) += vdot[r] * dy + v[r] * ddq;
+      data.Jsdot(r + 3, a) += wdot[r] * dy + w[r] * ddq;
+    }
   }
   data.p_WT = framePose(model, data, model.tcp_frame).p;
   const Vector3<S>& r = data.p_WT;

@@ -16,7 +16,13 @@ struct SE3 {
 
   static SE3 Identity() { return SE3{}; }
 
-  SE3 operator*(const SE3& b) const { return SE3{R * b.R, R * b.p + p}; }
+  SE3 operator*(const SE3& b) const {  // per component, as the actions below
+    SE3 out;
+    for (int c = 0; c < 3; ++c) rotate(b.R.data() + 3 * c, out.R.data() + 3 * c);
+    rotate(b.p.data(), out.p.data());
+    for (int r = 0; r < 3; ++r) out.p[r] += p[r];
+    return out;
+  }
   SE3 inverse() const { return SE3{R.transpose(), -(R.transpose() * p)}; }
 
   Vector3<S> act(const Vector3<S>& x) const { return R * x + p; }
