@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <iostream>
 #include <optional>
+#include <sstream>
 #include <string>
 
 #include "hdmm/io/study_config.hpp"
@@ -42,11 +43,40 @@ inline std::uintmax_t estimateBytes(double bytes) {
                                               : std::uintmax_t{1} << 60;
 }
 
+// One warning line where the task Jacobian's condition number first exceeds
+// ik.warn_condition (the run goes on; past ik.max_condition it stops): the time, the pose and
+// how many samples are affected.
+inline void warnNearSingularity(const std::string& config, const io::StudyInputs& in,
+                                const IkResult& motion) {
+  const double warn = in.ik.warn_condition;
+  if (!(motion.max_condition > warn)) return;
+  std::size_t first = motion.samples.size(), count = 0;
+  for (std::size_t k = 0; k < motion.samples.size(); ++k)
+    if (motion.samples[k].condition > warn) {
+      first = std::min(first, k);
+      ++count;
+    }
+  if (count == 0) return;
+  const IkSample& s = motion.samples[first];
+  std::ostringstream line;
+  line << "warning: " << config << ": trajectory: t = " << s.t_s
+       << " s: task Jacobian condition number " << s.condition << " exceeds ik.warn_condition "
+       << warn << " (near a singularity) at TCP (" << s.x_m.x() << ", " << s.x_m.y() << ", "
+       << s.x_m.z() << ") m, strokes (";
+  for (int a = 0; a < s.q_m.size(); ++a) line << (a ? ", " : "") << s.q_m[a];
+  line << ") m; " << count << " of " << motion.samples.size() << " samples above it, largest "
+       << motion.max_condition;
+  std::cerr << line.str() << '\n';
+}
+
 // nullopt after printing where the motion fails: exit with kExitInfeasible.
 inline std::optional<IkResult> motionOrReport(const std::string& config,
                                               const io::StudyInputs& in) {
   IkResult motion = solveInverseKinematics(in.model, *in.trajectory, in.ik);
-  if (motion.ok()) return motion;
+  if (motion.ok()) {
+    warnNearSingularity(config, in, motion);
+    return motion;
+  }
   std::cerr << "error: " << config << ": trajectory: " << describe(in.model, motion) << '\n';
   return std::nullopt;
 }

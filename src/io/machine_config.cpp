@@ -385,8 +385,8 @@ IkOptions loadIkOptions(const YamlReader& config, const Model& model) {
   const auto ik = config.optionalChild("ik");
   if (!ik) return o;
   ik->expectKeys({"mode", "sample_rate_hz", "kp_1_s2", "kd_1_s", "null_damping_1_s",
-                  "damping_threshold", "damping_max", "max_condition", "max_tracking_error_m",
-                  "task_axes", "initial_strokes_m"});
+                  "damping_threshold", "damping_max", "max_condition", "warn_condition",
+                  "max_tracking_error_m", "task_axes", "initial_strokes_m"});
   o.mode = ik->choice("mode", {"clik", "paper"}, "clik") == "paper" ? IkMode::Paper : IkMode::Clik;
   o.sample_rate_hz = ik->positive("sample_rate_hz", o.sample_rate_hz);
   o.kp_1_s2 = ik->nonNegative("kp_1_s2", o.kp_1_s2);
@@ -395,6 +395,10 @@ IkOptions loadIkOptions(const YamlReader& config, const Model& model) {
   o.damping_threshold = ik->positive("damping_threshold", o.damping_threshold);
   o.damping_max = ik->nonNegative("damping_max", o.damping_max);
   o.max_condition = ik->positive("max_condition", o.max_condition);
+  o.warn_condition = ik->positive("warn_condition", std::min(o.warn_condition, o.max_condition));
+  if (o.warn_condition > o.max_condition)
+    ik->fail("warn_condition",
+             "a condition number <= ik.max_condition (" + str(o.max_condition) + ")");
   o.max_tracking_error_m = ik->positive("max_tracking_error_m", o.max_tracking_error_m);
   if (ik->has("task_axes")) {
     const auto rows = ik->sequence("task_axes");

@@ -194,6 +194,32 @@ TEST(KinematicsCommand, BadConfigKeyExits2WithOneErrorLine) {
   EXPECT_TRUE(fs::is_empty(out));
 }
 
+// The spiral's task Jacobian reaches a condition number of 6.8 (docs/method.md): with
+// ik.warn_condition 5 the run warns once, naming the time, the pose and the samples
+// affected, and still writes its output; with the default (100) it does not warn.
+TEST(KinematicsCommand, NearSingularMotionWarnsWithTimeAndPose) {
+  TempDir dir;
+  const fs::path config = dir.path() / "warn.yaml";
+  writeFile(config, replaced(referenceText(), "\nik:\n", "\nik:\n  warn_condition: 5\n"));
+  const fs::path out = dir.path() / "out";
+  const Result r = runHdmm(
+      "kinematics " + quoted(config.string()) + " --out " + quoted(out.string()), dir.path());
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(lineCount(r.err), 1) << r.err;
+  EXPECT_NE(r.err.find("warning: " + config.string() + ": trajectory: t = "), std::string::npos)
+      << r.err;
+  EXPECT_NE(r.err.find("exceeds ik.warn_condition 5 (near a singularity) at TCP ("),
+            std::string::npos)
+      << r.err;
+  EXPECT_NE(r.err.find("samples above it, largest 6.8"), std::string::npos) << r.err;
+  EXPECT_TRUE(fs::exists(out / "kinematics.csv"));
+  const Result quiet =
+      runHdmm("kinematics " + quoted(kConfig) + " --out " + quoted((dir.path() / "out2").string()),
+              dir.path());
+  EXPECT_EQ(quiet.exit_code, 0) << quiet.err;
+  EXPECT_EQ(quiet.err.find("warning"), std::string::npos) << quiet.err;
+}
+
 std::vector<BadInput> argumentErrors(const fs::path& dir) {
   const std::string out = " --out " + quoted((dir / "out").string());
   const std::string missing = (dir / "no_such_config.yaml").string();

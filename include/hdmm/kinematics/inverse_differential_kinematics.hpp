@@ -32,6 +32,7 @@ struct IkOptions {
   double damping_threshold = 1e-2;  // smallest singular value (m/m) below which damping starts
   double damping_max = 1e-2;        // lambda at a singularity
   double max_condition = 1e4;       // beyond this the reference has left the usable workspace
+  double warn_condition = 100;      // beyond this the motion is near a singularity: a warning
   double max_tracking_error_m = 1e-3;
   Eigen::Matrix<double, Eigen::Dynamic, 3, 0, 3, 3> task_axes =
       Eigen::Matrix<double, 2, 3>::Identity();  // rows: tracked world directions
