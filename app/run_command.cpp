@@ -141,8 +141,6 @@ int runStudy(const RunArgs& args) {
   try {
     StagingDir& dir = *staging;
     throwIfInterrupted();
-    report.run_time_s =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     writeAtomically(dir.path() / "summary.json",
                     [&](std::ostream& o) { io::writeSummaryJson(o, report); });
     writeAtomically(dir.path() / "sweep.csv",
@@ -202,9 +200,10 @@ int runStudy(const RunArgs& args) {
   const study::BatteryPoint& b = report.battery.back();
   std::printf(
       "battery at %g kg: %.1f kJ per cycle, %.2f kWh per shift, %.2f Wh more per kg of "
-      "payload\nwrote %s\n",
+      "payload\nwrote %s in %.2f s\n",
       b.payload_kg, b.cycle_energy_J / 1e3, b.capacity_Wh / 1e3, b.capacity_per_kg_Wh,
-      args.out.c_str());
+      args.out.c_str(),
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
   return 0;
 }
 

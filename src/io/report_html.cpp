@@ -278,7 +278,7 @@ void writeReportHtml(std::ostream& o, const StudyReport& r, const std::vector<St
     << htmlEscape(r.config_file) << "</code>; " << s.points.size() << " payloads";
   if (!s.points.empty())
     o << " from " << kg(s.points.front().payload_kg) << " to " << kg(s.points.back().payload_kg);
-  o << "; computed in " << fmt(r.run_time_s, "%.2f") << "&nbsp;s (before the figures).</p>\n"
+  o << ".</p>\n"
     << "<nav><a href=\"#options\">Model options</a><a href=\"#warnings\">Warnings</a>"
        "<a href=\"#sizing\">Sizing</a><a href=\"#battery\">Battery</a>"
        "<a href=\"#sensitivity\">Sensitivity</a><a href=\"#figures\">Figures</a>"

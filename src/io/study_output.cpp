@@ -131,7 +131,6 @@ void writeSummaryJson(std::ostream& out, const StudyReport& r) {
                    {"converter_efficiency", bo.converter_efficiency},
                    {"auxiliary_power_W", bo.auxiliary_power_W}}},
                  {"battery", battery}};
-  j["run_time_s"] = r.run_time_s;
   out << j.dump(2) << '\n';
 }
 

@@ -1,10 +1,8 @@
-// The same study run twice gives the same files, byte for byte: summary.json, the CSVs, the
-// figures (SVG, PNG, gnuplot scripts) and report.html. The one exception is the run's wall-
-// clock time, which summary.json keeps in its top-level "run_time_s" and report.html in its
-// "computed in ... s" note: those two values are blanked before comparing, nothing else.
+// The same study run twice, on one and on two threads, gives the same files, byte for byte:
+// summary.json, the CSVs, the figures (SVG, PNG, gnuplot scripts) and report.html. No output
+// holds a wall-clock time (the run time is printed on stdout only).
 #include <gtest/gtest.h>
 
-#include <regex>
 #include <set>
 #include <string>
 
@@ -22,29 +20,14 @@ std::set<std::string> files(const fs::path& dir) {
   return names;
 }
 
-// The file with its wall-clock time blanked (summary.json, report.html), else as is.
-std::string comparable(const fs::path& file) {
-  const std::string text = readFile(file);
-  const auto blank = [&](const std::regex& re, const std::string& by) {
-    std::string out = std::regex_replace(text, re, by);
-    // The field is there to blank, once: else the exception would hide nothing.
-    EXPECT_NE(out, text) << file << ": no wall-clock time found";
-    return out;
-  };
-  if (file.filename() == "summary.json")
-    return blank(std::regex(R"("run_time_s": *[-+0-9.eE]+)"), R"("run_time_s": 0)");
-  if (file.filename() == "report.html")
-    return blank(std::regex(R"(computed in [0-9.]+&nbsp;s)"), "computed in 0&nbsp;s");
-  return text;
-}
-
 TEST(ReproducibleOutputs, TwoRunsWriteTheSameBytes) {
   TempDir dir;
   const fs::path config = dir.path() / "study.yaml";
   writeFile(config, shortReferenceStudy());
   for (const char* out : {"a", "b"}) {
     const Result r =
-        runHdmm("run " + quoted(config.string()) + " --out " + quoted((dir.path() / out).string()),
+        runHdmm("run " + quoted(config.string()) + " --out " + quoted((dir.path() / out).string()) +
+                    (out[0] == 'a' ? " --threads 1" : " --threads 2"),
                 dir.path());
     ASSERT_EQ(r.exit_code, 0) << r.err;
   }
@@ -62,7 +45,7 @@ TEST(ReproducibleOutputs, TwoRunsWriteTheSameBytes) {
   EXPECT_GT(svg, 3);
   EXPECT_GT(png, 3);
   for (const std::string& n : names) {
-    const std::string x = comparable(a / n), y = comparable(b / n);
+    const std::string x = readFile(a / n), y = readFile(b / n);
     EXPECT_FALSE(x.empty()) << n;
     if (x == y) continue;
     std::size_t at = 0;

@@ -17,7 +17,6 @@ struct StudyReport {
   const study::SweepResult* sweep = nullptr;
   std::vector<study::ActuatorSizing> actuators;
   std::vector<study::BatteryPoint> battery;
-  double run_time_s = 0;
 };
 
 void writeSummaryJson(std::ostream& out, const StudyReport& report);
