@@ -9,7 +9,7 @@ target_compile_options(hdmm_options INTERFACE
 # target linking hdmm_options; any report aborts (no recovery). scripts/sanitize.sh uses it.
 if(HDMM_SANITIZE)
   set(hdmm_sanitizers -fsanitize=address,undefined -fno-sanitize-recover=all)
-  target_compile_options(hdmm_options INTERFACE ${hdmm_sanitizers} -fno-omit-frame-pointer -g)
+  target_compile_options(hdmm_options INTERFACE ${hdmm_sanitizers} -fno-omit-frame-pointer)
   target_link_options(hdmm_options INTERFACE ${hdmm_sanitizers})
 endif()
 

@@ -1,15 +1,16 @@
 #!/usr/bin/env bash
 # Builds hdmm and its whole test suite with AddressSanitizer (with LeakSanitizer) and
-# UndefinedBehaviorSanitizer (gcc, -O2 -g, assertions on) in build-sanitize/, without the
+# UndefinedBehaviorSanitizer (gcc, -O1 -g1, assertions on) in build-sanitize/, without the
 # benchmarks, and runs every test there. Any sanitizer report fails the run, also one from an
 # `hdmm` process a test started: reports go to build-sanitize/sanitizer-reports/ too.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/install-deps.sh
 build=build-sanitize
-# -O2 -g without -DNDEBUG: Eigen's and the code's assertions are checked as well.
+# -O1 -g1 (line tables) without -DNDEBUG: quicker to build on 2 cores; Eigen's and the
+# code's assertions are checked as well.
 cmake -S . -B "$build" -DHDMM_SANITIZE=ON -DHDMM_BUILD_BENCH=OFF \
-  -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O2 -g" >/dev/null
+  -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1" >/dev/null
 cmake --build "$build" -j"$(nproc)"
 reports="$PWD/$build/sanitizer-reports"
 rm -rf "$reports" && mkdir -p "$reports"
