@@ -95,14 +95,11 @@ class Evaluator {
   Evaluator(const Model& model, const Trajectory& trajectory, const IkOptions& options)
       : model_(model), traj_(trajectory), o_(options), axes_(options.task_axes), data_(model) {}
 
-  // Kinematics at (q, qd): TCP pose, J, Jdot, and the task quantities. all_bodies: every loop
-  // and pose (what the limit checks read), else the TCP's support path alone (RK4 stages).
-  void kinematics(const Joints& q, const Joints& qd, bool all_bodies) {
+  // Kinematics at (q, qd): TCP pose, J, Jdot, and the task quantities, from the TCP's support
+  // path; all_loops: every loop closed too (y and loops_closed, what the limit checks read).
+  void kinematics(const Joints& q, const Joints& qd, bool all_loops) {
     const VectorA<double> qa = q, qda = qd;
-    if (all_bodies)
-      forwardKinematics(model_, data_, qa, qda);
-    else
-      tcpKinematics(model_, data_, qa, qda);
+    tcpKinematics(model_, data_, qa, qda, all_loops);
     tcpJacobian(model_, data_, qda);
     if constexpr (N == Eigen::Dynamic) {
       Jt_ = axes_ * data_.J;

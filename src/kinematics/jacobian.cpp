@@ -19,18 +19,17 @@ void tcpJacobian(const Model& model, Data<S>& data, const VectorA<S>& qd) {
     const Joint& joint = model.joints[j];
     const SE3<S>& X = data.oMi[j];
     Vector3<S> v, w;
-    withScrewKind(unitScrewIndex(joint.screw), [&](auto K) {
-      if constexpr (K() >= 3) {  // a revolute about the body frame's axis e_c through its origin
-        w = X.R.col(K() - 3);
-        v = X.p.cross(w);
-      } else if constexpr (K() >= 0) {
-        v = X.R.col(K());
-        w.setZero();
-      } else {
-        const Vector6<S> col = X.actMotion(joint.screw.cast<S>());
-        v = col.template head<3>(), w = col.template tail<3>();
-      }
-    });
+    const int k = unitScrewIndex(joint.screw);
+    if (k >= 3) {  // a revolute about the body frame's axis e_c through its origin
+      w = X.R.col(k - 3);
+      v = X.p.cross(w);
+    } else if (k >= 0) {
+      v = X.R.col(k);
+      w.setZero();
+    } else {
+      const Vector6<S> col = X.actMotion(joint.screw.cast<S>());
+      v = col.template head<3>(), w = col.template tail<3>();
+    }
     const Vector3<S> vdot = wV.cross(v) + vV.cross(w), wdot = wV.cross(w);
     const S& yd = data.yd[j];
     vV += v * yd;

@@ -16,10 +16,12 @@ template <class S>
 void forwardKinematics(const Model& model, Data<S>& data, const VectorA<S>& q,
                        const VectorA<S>& qd);
 // Loop closure (at qd) and poses of the TCP's support path only (Model::tcp_support): all that
-// tcpJacobian needs, for the inverse kinematics' integrator stages. Other bodies keep stale
-// values, and loops_closed reports the support path's loops alone.
+// tcpJacobian needs, for the inverse kinematics. The other bodies keep stale poses; their loops
+// are closed too (y, loops_closed) with close_all_loops, else loops_closed reports the support
+// path's loops alone.
 template <class S>
-void tcpKinematics(const Model& model, Data<S>& data, const VectorA<S>& q, const VectorA<S>& qd);
+void tcpKinematics(const Model& model, Data<S>& data, const VectorA<S>& q, const VectorA<S>& qd,
+                   bool close_all_loops = false);
 // Poses, twists and spatial accelerations.
 template <class S>
 void forwardKinematics(const Model& model, Data<S>& data, const VectorA<S>& q, const VectorA<S>& qd,

@@ -82,8 +82,9 @@ class IkStepper {
 
   // Back to sample 0: the initial pose search and rate; false if no strokes reach the start.
   bool start();
-  // Evaluates the current sample into s (the kinematics at (q, qd) stay in data(): TCP pose, J,
-  // Jdot); returns the first limit it violates, with its details in res, or Ok.
+  // Evaluates the current sample into s (the kinematics at (q, qd) stay in data(): y of every
+  // joint, the TCP's support path poses, TCP pose, J, Jdot); returns the first limit it
+  // violates, with its details in res, or Ok.
   IkStatus sample(IkSample& s, IkResult& res);
   // Integrates (q, qd) to the next sample: RK4 in Clik mode, Euler in Paper mode.
   void advance();

@@ -75,10 +75,33 @@ SE3<S> jointTransform(const Joint& joint, const S& y) {
   return X;
 }
 
+// The same with the kind found at run time (straight-line code: a dispatch through
+// withScrewKind would return X through memory and stall the loads that follow).
 template <class S>
 SE3<S> jointTransform(const Joint& joint, const S& y) {
-  return withScrewKind(unitScrewIndex(joint.screw),
-                       [&](auto K) { return jointTransform<K(), S>(joint, y); });
+  const int k = unitScrewIndex(joint.screw);
+  if (k < 0) return jointTransform<-1, S>(joint, y);
+  const Matrix3<double>& P = joint.placement.R;
+  SE3<S> X;
+  if (k >= 3) {
+    using std::cos;
+    using std::sin;
+    const S c = cos(y), s = sin(y);
+    static constexpr int kNext[3] = {1, 2, 0};
+    const int ax = k - 3, a = kNext[ax], b = kNext[a];  // Rot: e_a -> c e_a + s e_b
+    for (int r = 0; r < 3; ++r) {
+      X.R(r, ax) = S(P(r, ax));
+      X.R(r, a) = c * P(r, a) + s * P(r, b);
+      X.R(r, b) = c * P(r, b) - s * P(r, a);
+      X.p[r] = S(joint.placement.p[r]);
+    }
+  } else {
+    for (int r = 0; r < 3; ++r) {
+      for (int col = 0; col < 3; ++col) X.R(r, col) = S(P(r, col));
+      X.p[r] = joint.placement.p[r] + P(r, k) * y;
+    }
+  }
+  return X;
 }
 
 // out += S y (a twist or acceleration in the joint's frame).
