@@ -274,13 +274,15 @@ std::string YamlReader::unitSuffix(const std::string& key) const {
 
 void YamlReader::fail(const std::string& key, const std::string& expected) const {
   const YAML::Node n = node_.IsMap() ? node_[key] : YAML::Node();
+  // Node::reset rebinds; `at = n` would assign n into the config's own node (yaml-cpp's
+  // value semantics) and free the map being iterated below (a fuzzer finding).
   YAML::Node at = node_;
   if (n.IsDefined() && !n.IsNull()) {
-    at = n;
+    at.reset(n);
   } else if (n.IsDefined() && node_.IsMap()) {
     // Written with an empty value: point at the key itself.
     for (const auto& kv : node_)
-      if (kv.first.IsScalar() && kv.first.Scalar() == key) at = kv.first;
+      if (kv.first.IsScalar() && kv.first.Scalar() == key) at.reset(kv.first);
   }
   raise(where(at) + ": " + keyPath(key) + ": got " + render(n) + ", expected " + expected);
 }
