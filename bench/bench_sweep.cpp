@@ -6,6 +6,7 @@
 #include <benchmark/benchmark.h>
 
 #include "hdmm/io/study_config.hpp"
+#include "hdmm/study/payload_study.hpp"
 #include "hdmm/study/sweep.hpp"
 #include "support/heap_counter.hpp"
 
@@ -81,6 +82,20 @@ void BM_TrajectoryWithSensitivities(benchmark::State& state) {
 }
 BENCHMARK(BM_TrajectoryWithSensitivities)->Unit(benchmark::kMillisecond);
 
+// The direct route at one payload, for the ratio to the fast path above: RNEA with the
+// payload at every sample (dual numbers), then the EMLA and the metrics on stored series.
+void BM_DirectRouteWithSensitivities(benchmark::State& state) {
+  const Study& s = study();
+  for (auto _ : state) {
+    auto runs = hdmm::study::runActuatorsDirect<hdmm::Dual>(
+        s.in.model, s.motion, s.in.emlas, hdmm::study::seededPayload<hdmm::Dual>(200.0),
+        s.in.sweep.emla, s.in.sweep.metrics);
+    benchmark::DoNotOptimize(runs.data());
+  }
+  state.SetItemsProcessed(state.iterations() * static_cast<int64_t>(s.loads.samples()));
+}
+BENCHMARK(BM_DirectRouteWithSensitivities)->Unit(benchmark::kMillisecond);
+
 // Args: payloads, threads, finite-difference checks (0: exact derivatives only).
 void BM_Sweep(benchmark::State& state) {
   const Study& s = study();
@@ -103,7 +118,14 @@ BENCHMARK(BM_Sweep)
     ->Args({201, 1, 1})
     ->Args({201, 2, 0})
     ->Args({201, 2, 1})
-    ->Args({2001, 1, 0})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+
+// 2,001 payloads once: the peak heap against the 201-payload sweep's shows O(1) per payload.
+BENCHMARK(BM_Sweep)
+    ->ArgNames({"payloads", "threads", "fd_checks"})
+    ->Args({2001, 2, 0})
+    ->Iterations(1)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 
