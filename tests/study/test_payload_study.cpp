@@ -7,22 +7,12 @@
 #include "hdmm/dynamics/rnea.hpp"
 #include "hdmm/io/study_config.hpp"
 #include "hdmm/study/payload_study.hpp"
-#include "reference_machine.hpp"
+#include "study/reference_study.hpp"
 
 namespace hdmm::study {
 namespace {
 
-struct Reference {
-  io::StudyInputs in =
-      io::loadStudy(test::referenceConfigPath(), {.trajectory = true, .emla = true});
-  IkResult motion = solveInverseKinematics(in.model, *in.trajectory, in.ik);
-  AffineLoads loads = affineLoads(in.model, motion);
-};
-
-const Reference& ref() {
-  static const Reference r;
-  return r;
-}
+const test::ReferenceStudy& ref() { return test::referenceStudy(); }
 
 // f0 + m f1 equals the direct RNEA at the payload, to 1e-12 of the peak force.
 TEST(PayloadStudy, AffineLoadsMatchDirectDynamics) {

@@ -7,23 +7,13 @@
 
 #include "hdmm/io/study_config.hpp"
 #include "hdmm/study/sweep.hpp"
-#include "reference_machine.hpp"
+#include "study/reference_study.hpp"
 #include "support/heap_counter.hpp"
 
 namespace hdmm::study {
 namespace {
 
-struct Reference {
-  io::StudyInputs in =
-      io::loadStudy(test::referenceConfigPath(), {.trajectory = true, .emla = true});
-  IkResult motion = solveInverseKinematics(in.model, *in.trajectory, in.ik);
-  AffineLoads loads = affineLoads(in.model, motion);
-};
-
-const Reference& ref() {
-  static const Reference r;
-  return r;
-}
+const test::ReferenceStudy& ref() { return test::referenceStudy(); }
 
 SweepOptions grid(std::vector<double> payloads, int threads) {
   SweepOptions o = ref().in.sweep;
@@ -41,7 +31,7 @@ void expectRelative(double a, double b, double floor, const std::string& what) {
 }
 
 TEST(Sweep, FastPathMatchesTheDirectRouteTo1e12) {
-  const Reference& r = ref();
+  const test::ReferenceStudy& r = ref();
   for (double m : {0.0, 73.5, 200.0}) {
     const auto direct =
         runActuatorsDirect<Dual>(r.in.model, r.motion, r.in.emlas, seededPayload<Dual>(m),
@@ -84,7 +74,7 @@ TEST(Sweep, FastPathMatchesTheDirectRouteTo1e12) {
 // Every sample of the streamed run against the stored direct series: battery power and
 // current to 1e-12 of their peaks.
 TEST(Sweep, StreamedSamplesMatchTheDirectSeries) {
-  const Reference& r = ref();
+  const test::ReferenceStudy& r = ref();
   const double m = 150;
   const auto direct = runActuatorsDirect<double>(r.in.model, r.motion, r.in.emlas, m);
   for (std::size_t a = 0; a < r.in.emlas.size(); ++a) {
