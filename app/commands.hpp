@@ -5,9 +5,9 @@
 
 namespace hdmm::app {
 
-// Exit codes: 0 all outputs written, 2 bad input, 3 the motion cannot be generated, 4 I/O.
+// Exit codes: 0 all outputs written, 2 bad input (also a trajectory the machine cannot
+// follow), 4 I/O, 128 + signal when interrupted.
 inline constexpr int kExitBadInput = 2;
-inline constexpr int kExitInfeasible = 3;
 inline constexpr int kExitIo = 4;
 
 struct KinematicsArgs {

@@ -52,7 +52,7 @@ int runEmla(const EmlaArgs& args) {
   }
   const double payload = args.payload_kg.value_or(in.model.payload_mass_kg);
   const auto solved = motionOrReport(args.config, in);
-  if (!solved) return kExitInfeasible;
+  if (!solved) return kExitBadInput;
   throwIfInterrupted();
   const IkResult& motion = *solved;
   const auto forces = actuatorLoads(in.model, motion, payload);

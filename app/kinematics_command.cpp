@@ -64,7 +64,7 @@ int runKinematics(const KinematicsArgs& args) {
     return kExitIo;
   }
   const auto solved = motionOrReport(args.config, in);
-  if (!solved) return kExitInfeasible;
+  if (!solved) return kExitBadInput;
   throwIfInterrupted();
   const IkResult& motion = *solved;
   const auto forces = actuatorLoads(model, motion, payload);

@@ -111,7 +111,7 @@ int runStudy(const RunArgs& args) {
     return kExitIo;
   }
   const auto solved = motionOrReport(config, in);
-  if (!solved) return kExitInfeasible;
+  if (!solved) return kExitBadInput;
   throwIfInterrupted();
   const IkResult& motion = *solved;
   const study::AffineLoads loads = study::affineLoads(in.model, motion);

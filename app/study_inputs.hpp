@@ -10,6 +10,7 @@
 #include <string>
 
 #include "hdmm/io/study_config.hpp"
+#include "hdmm/io/yaml_reader.hpp"
 
 namespace hdmm::app {
 
@@ -69,7 +70,8 @@ inline void warnNearSingularity(const std::string& config, const io::StudyInputs
   std::cerr << line.str() << '\n';
 }
 
-// nullopt after printing where the motion fails: exit with kExitInfeasible.
+// nullopt after printing where the motion fails, at the trajectory section's line and column
+// (a trajectory outside the machine's reach is bad input): exit with kExitBadInput.
 inline std::optional<IkResult> motionOrReport(const std::string& config,
                                               const io::StudyInputs& in) {
   IkResult motion = solveInverseKinematics(in.model, *in.trajectory, in.ik);
@@ -77,7 +79,16 @@ inline std::optional<IkResult> motionOrReport(const std::string& config,
     warnNearSingularity(config, in, motion);
     return motion;
   }
-  std::cerr << "error: " << config << ": trajectory: " << describe(in.model, motion) << '\n';
+  const std::string what = describe(in.model, motion);
+  try {
+    io::YamlReader::fromFile(config)
+        .child("trajectory")
+        .failHere(what, "a motion inside the workspace and within every stroke and joint limit");
+  } catch (const ConfigError& e) {
+    std::cerr << "error: " << e.what() << '\n';
+    return std::nullopt;
+  }
+  std::cerr << "error: " << config << ": trajectory: " << what << '\n';
   return std::nullopt;
 }
 

@@ -252,9 +252,10 @@ TEST(KinematicsCommand, BadArgumentsGiveOneErrorLine) {
   }
 }
 
-// Independent check: a spiral reaching 3 m from its centre leaves the workspace: exit 3 naming
-// the time and the actuator or joint, and the pre-existing output folder stays empty.
-TEST(KinematicsCommand, InfeasibleTrajectoryExits3AndWritesNothing) {
+// Independent check: a spiral reaching 3 m from its centre leaves the workspace: bad input
+// (exit 2) at the trajectory section's line and column, naming the time and the actuator or
+// joint, and the pre-existing output folder stays empty.
+TEST(KinematicsCommand, InfeasibleTrajectoryExits2AndWritesNothing) {
   TempDir dir;
   const fs::path config = dir.path() / "far.yaml";
   writeFile(config, replaced(referenceText(), "radius_end_m: 1.25", "radius_end_m: 3.0"));
@@ -262,9 +263,11 @@ TEST(KinematicsCommand, InfeasibleTrajectoryExits3AndWritesNothing) {
   fs::create_directories(out);
   const Result r = runHdmm(
       "kinematics " + quoted(config.string()) + " --out " + quoted(out.string()), dir.path());
-  EXPECT_EQ(r.exit_code, 3) << r.err;
+  EXPECT_EQ(r.exit_code, 2) << r.err;
   EXPECT_EQ(lineCount(r.err), 1) << r.err;
-  EXPECT_EQ(r.err.rfind("error: ", 0), 0u) << r.err;
+  EXPECT_EQ(r.err.rfind("error: " + config.string() + ":", 0), 0u) << r.err;
+  EXPECT_TRUE(std::regex_search(r.err, std::regex(R"(\.yaml:\d+:\d+: trajectory: got t = )")))
+      << r.err;
   const std::regex names(R"(t = [0-9.]+ s: .*(actuator|joint) '(lift|tilt|telescope)\w*')");
   EXPECT_TRUE(std::regex_search(r.err, names)) << r.err;
   EXPECT_TRUE(fs::is_empty(out));

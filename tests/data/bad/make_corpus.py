@@ -378,7 +378,7 @@ CASES = [
          expect=["{at}: machine.actuators[2].stroke_limits_m: got a sequence of 2, expected "
                  "strokes whose joint travel (stroke + joint_offset_m: 2 to 3 m) meets the joint "
                  "limits 0 to 1.1 m"]),
-    # --- the trajectory: bad parameters (exit 2), leaving the workspace (exit 3) ---
+    # --- the trajectory: bad parameters, leaving the workspace (both exit 2) ---
     Case("trajectory_unknown_type", "a misspelt trajectory type",
          edits=[("type: spiral", "type: spirale")], at="spirale",
          expect=["{at}: trajectory.type: got 'spirale', expected one of: spiral, "
@@ -405,19 +405,20 @@ CASES = [
     Case("trajectory_start_outside_workspace", "a spiral centred 20 m away: its start is out "
          "of reach",
          edits=[("centre_m: [2.55, 0.75, -0.0092303]", "centre_m: [20.0, 0.75, -0.0092303]")],
-         exit=3,
-         expect=["trajectory_start_outside_workspace.yaml: trajectory: t = 0 s: no actuator "
-                 "strokes reach the trajectory's start point (outside the workspace"]),
+         regex=[r"trajectory_start_outside_workspace\.yaml:\d+:\d+: trajectory: got t = 0 s: no "
+                r"actuator strokes reach the trajectory's start point \(outside the workspace"]),
     Case("trajectory_crosses_stroke_limit", "a 0.5 s move towards the base: the tilt actuator "
          "reaches its lower stroke limit",
-         edits=short_trajectory("[1.2, 0.75, -0.0092303]"), exit=3,
-         regex=[r"trajectory_crosses_stroke_limit\.yaml: trajectory: t = 0\.[0-9]+ s: actuator "
-                r"'tilt' stroke -[0-9.e-]+ m crossed its limit 0 m$"]),
+         edits=short_trajectory("[1.2, 0.75, -0.0092303]"),
+         regex=[r"trajectory_crosses_stroke_limit\.yaml:\d+:\d+: trajectory: got t = 0\.[0-9]+ s: "
+                r"actuator 'tilt' stroke -[0-9.e-]+ m crossed its limit 0 m, expected a motion "
+                r"inside the workspace"]),
     Case("trajectory_leaves_workspace", "a 0.5 s move to a point 6 m out, beyond the reach of "
          "the crane: the tilt actuator reaches its upper stroke limit",
-         edits=short_trajectory("[6.0, 0.75, -0.0092303]"), exit=3,
-         regex=[r"trajectory_leaves_workspace\.yaml: trajectory: t = 0\.[0-9]+ s: actuator "
-                r"'tilt' stroke 0\.59[0-9]* m crossed its limit 0\.59 m$"]),
+         edits=short_trajectory("[6.0, 0.75, -0.0092303]"),
+         regex=[r"trajectory_leaves_workspace\.yaml:\d+:\d+: trajectory: got t = 0\.[0-9]+ s: "
+                r"actuator 'tilt' stroke 0\.59[0-9]* m crossed its limit 0\.59 m, expected a "
+                r"motion inside the workspace"]),
     # --- the payload grid and the study ---
     Case("payload_grid_negative", "a payload grid starting below zero",
          edits=[("{from: 0, to: 200, step: 10}", "{from: -10, to: 200, step: 10}")], at="-10",
