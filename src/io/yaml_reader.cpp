@@ -1,5 +1,7 @@
 #include "hdmm/io/yaml_reader.hpp"
 
+#include <yaml-cpp/eventhandler.h>
+
 #include <algorithm>
 #include <cctype>
 #include <cerrno>
@@ -8,6 +10,7 @@
 #include <cstdlib>
 #include <fstream>
 #include <map>
+#include <optional>
 #include <sstream>
 #include <utility>
 
@@ -224,6 +227,51 @@ std::string YamlReader::nearest(const std::string& name, const std::vector<std::
 YamlReader::YamlReader(YAML::Node node, std::string file, std::string path)
     : node_(std::move(node)), file_(std::move(file)), path_(std::move(path)) {}
 
+namespace {
+
+// Where a second, non-empty YAML document starts, if there is one. The parser is driven for
+// two documents at most: YAML::LoadAll loops for ever on some inputs (a lone ',' in
+// yaml-cpp 0.7, found by the fuzzer).
+class DocumentCounter : public YAML::EventHandler {
+ public:
+  void OnDocumentStart(const YAML::Mark&) override { ++documents; }
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark& m, YAML::anchor_t) override { content(m, false); }
+  void OnAlias(const YAML::Mark& m, YAML::anchor_t) override { content(m, true); }
+  void OnScalar(const YAML::Mark& m, const std::string&, YAML::anchor_t,
+                const std::string&) override {
+    content(m, true);
+  }
+  void OnSequenceStart(const YAML::Mark& m, const std::string&, YAML::anchor_t,
+                       YAML::EmitterStyle::value) override {
+    content(m, true);
+  }
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark& m, const std::string&, YAML::anchor_t,
+                  YAML::EmitterStyle::value) override {
+    content(m, true);
+  }
+  void OnMapEnd() override {}
+  int documents = 0;
+  std::optional<YAML::Mark> second;
+
+ private:
+  void content(const YAML::Mark& m, bool not_null) {
+    if (documents == 2 && not_null && !second) second = m;
+  }
+};
+
+std::optional<YAML::Mark> secondDocument(const std::string& text) {
+  std::istringstream in(text);
+  YAML::Parser parser(in);
+  DocumentCounter counter;
+  for (int i = 0; i < 2 && parser.HandleNextDocument(counter); ++i) {
+  }
+  return counter.second;
+}
+
+}  // namespace
+
 YamlReader YamlReader::fromFile(const std::string& file) {
   std::ifstream in(file);
   if (!in) raise(file + ": cannot open the file, expected a readable YAML file");
@@ -234,22 +282,22 @@ YamlReader YamlReader::fromFile(const std::string& file) {
 }
 
 YamlReader YamlReader::fromString(const std::string& text, const std::string& name) {
-  std::vector<YAML::Node> docs;
+  YAML::Node root;
+  std::optional<YAML::Mark> second;
   try {
-    docs = YAML::LoadAll(text);
+    root = YAML::Load(text);
+    second = secondDocument(text);
   } catch (const YAML::Exception& e) {
     raise(name + ":" + std::to_string(e.mark.line + 1) + ":" + std::to_string(e.mark.column + 1) +
           ": YAML syntax error: " + e.msg);
   }
-  if (docs.empty() || (docs.size() == 1 && docs[0].IsNull()))
-    raise(name + ":1:1: (root): got an empty document, expected a YAML mapping");
-  const YAML::Node& root = docs[0];
+  if (root.IsNull()) raise(name + ":1:1: (root): got an empty document, expected a YAML mapping");
   if (!root.IsMap())
     raise(whereIn(name, root) + ": (root): got " + render(root) + ", expected a YAML mapping");
-  for (std::size_t i = 1; i < docs.size(); ++i)
-    if (!docs[i].IsNull())
-      raise(whereIn(name, docs[i]) + ": (root): got YAML document " + std::to_string(i + 1) +
-            ", expected one document per file (a second '---' starts a new one)");
+  if (second)
+    raise(name + ":" + std::to_string(second->line + 1) + ":" + std::to_string(second->column + 1) +
+          ": (root): got YAML document 2, expected one document per file (a second '---' "
+          "starts a new one)");
   rejectDuplicateKeys(root, name, "", 0);
   return YamlReader(root, name, "");
 }

@@ -41,6 +41,14 @@ TEST(YamlReader, EmptyAndCommentOnlyFilesAreRejected) {
   EXPECT_EQ(loadError("---\n"), expected);
 }
 
+// yaml-cpp 0.7's LoadAll never returns on a lone ',' (a fuzzer finding): the reader parses at
+// most two documents and answers at once.
+TEST(YamlReader, InputsThatHangLoadAllAreAnsweredAtOnce) {
+  const std::string expected = "t.yaml:1:1: (root): got an empty document, expected a YAML mapping";
+  EXPECT_EQ(loadError(","), expected);
+  EXPECT_EQ(loadError(", \x10"), expected);
+}
+
 TEST(YamlReader, RootMustBeAMapping) {
   EXPECT_EQ(loadError("just text\n"),
             "t.yaml:1:1: (root): got 'just text', expected a YAML mapping");
