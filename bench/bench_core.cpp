@@ -87,6 +87,17 @@ BENCHMARK(BM_ProjectToActuators);
 
 // One CLIK sample (FK, J, Jdot, damped pseudoinverse, qdd, limit checks) and its RK4 advance
 // (three more J, Jdot and qdd evaluations), as solveInverseKinematics runs them.
+// The next sample, or the first again (untimed) at the end of the trajectory.
+void advanceOrRestart(benchmark::State& state, hdmm::IkStepper& stepper) {
+  if (stepper.index() == stepper.lastIndex()) {
+    state.PauseTiming();
+    stepper.start();
+    state.ResumeTiming();
+  } else {
+    stepper.advance();
+  }
+}
+
 void BM_ClikStep(benchmark::State& state) {
   const Fixture& f = fixture();
   hdmm::IkStepper stepper(f.model, *f.trajectory, f.options);
@@ -95,13 +106,7 @@ void BM_ClikStep(benchmark::State& state) {
   if (!stepper.start()) state.SkipWithError("no initial pose");
   for (auto _ : state) {
     benchmark::DoNotOptimize(stepper.sample(s, res));
-    if (stepper.index() == stepper.lastIndex()) {
-      state.PauseTiming();
-      stepper.start();
-      state.ResumeTiming();
-    } else {
-      stepper.advance();
-    }
+    advanceOrRestart(state, stepper);
   }
 }
 BENCHMARK(BM_ClikStep);
@@ -120,13 +125,7 @@ void BM_PerStepPipeline(benchmark::State& state) {
     benchmark::DoNotOptimize(stepper.sample(s, res));
     rneaDual(f, dual, s);
     benchmark::DoNotOptimize(dual.actuator_force);
-    if (stepper.index() == stepper.lastIndex()) {
-      state.PauseTiming();
-      stepper.start();
-      state.ResumeTiming();
-    } else {
-      stepper.advance();
-    }
+    advanceOrRestart(state, stepper);
   }
 }
 BENCHMARK(BM_PerStepPipeline);

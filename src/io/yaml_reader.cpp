@@ -78,7 +78,7 @@ bool quoted(const YAML::Node& n) {
 enum class Parsed { Ok, NotANumber, Quoted, NonFinite };
 
 // A plain scalar holding a finite number. "1e400" (out of range) counts as non-finite.
-Parsed toDouble(const YAML::Node& n, double& v) {
+Parsed parseNumber(const YAML::Node& n, double& v) {
   if (!n.IsScalar()) return Parsed::NotANumber;
   const bool ok = YAML::convert<double>::decode(n, v);
   if (quoted(n)) return ok ? Parsed::Quoted : Parsed::NotANumber;
@@ -386,7 +386,7 @@ double YamlReader::number(const std::string& key) const {
   const std::string unit = unitOf(key);
   const std::string in = unit.empty() ? "" : " in " + unit;
   double v = 0.0;
-  switch (toDouble(n, v)) {
+  switch (parseNumber(n, v)) {
     case Parsed::Ok:
       return v;
     case Parsed::Quoted:
@@ -466,7 +466,7 @@ Eigen::Vector3d YamlReader::vector3(const std::string& key) const {
   Eigen::Vector3d v;
   if (!n.IsSequence() || n.size() != 3) fail(key, "a sequence of 3 numbers" + in);
   for (int i = 0; i < 3; ++i) {
-    if (toDouble(n[i], v[i]) != Parsed::Ok)
+    if (parseNumber(n[i], v[i]) != Parsed::Ok)
       fail(key, "a sequence of 3 finite numbers" + in + " (element " + std::to_string(i + 1) +
                     " is " + render(n[i]) + ")");
   }
@@ -485,7 +485,7 @@ Eigen::Vector2d YamlReader::interval(const std::string& key) const {
   Eigen::Vector2d v;
   if (!n.IsSequence() || n.size() != 2) fail(key, "[lower, upper]" + in);
   for (int i = 0; i < 2; ++i) {
-    if (toDouble(n[i], v[i]) != Parsed::Ok)
+    if (parseNumber(n[i], v[i]) != Parsed::Ok)
       fail(key, "[lower, upper] with finite numbers" + in + " (" + (i == 0 ? "lower" : "upper") +
                     " is " + render(n[i]) + ")");
   }
@@ -502,7 +502,7 @@ Eigen::Matrix3d YamlReader::matrix3(const std::string& key) const {
   for (int r = 0; r < 3; ++r) {
     if (!n[r].IsSequence() || n[r].size() != 3) fail(key, "3 rows of 3 numbers");
     for (int c = 0; c < 3; ++c) {
-      if (toDouble(n[r][c], m(r, c)) != Parsed::Ok)
+      if (parseNumber(n[r][c], m(r, c)) != Parsed::Ok)
         fail(key, "3 rows of 3 finite numbers (row " + std::to_string(r + 1) + ", column " +
                       std::to_string(c + 1) + " is " + render(n[r][c]) + ")");
     }
