@@ -4,6 +4,7 @@ project(hdmm VERSION 0.1.0 LANGUAGES CXX)
 option(HDMM_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(HDMM_BUILD_BENCH "Build the Google Benchmark suite" ON)
 option(HDMM_BUILD_APP "Build the hdmm command-line tool" ON)
+option(HDMM_NATIVE "Compile for the building machine's instruction set (-march=native)" ON)
 option(HDMM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer (scripts/sanitize.sh)" OFF)
 option(HDMM_FUZZ "Build the libFuzzer targets in fuzz/ (clang only; scripts/fuzz.sh)" OFF)
 

@@ -3,7 +3,16 @@ add_library(hdmm_options INTERFACE)
 target_compile_features(hdmm_options INTERFACE cxx_std_20)
 target_compile_options(hdmm_options INTERFACE
   -Wall -Wextra -Wpedantic -Wshadow -Wno-deprecated-copy
+  # The SIMD lanes (scalar/lanes.hpp) are passed to inline functions only: the psABI note on
+  # wide vector arguments does not apply. No errno from sqrt, so that it vectorises.
+  -Wno-psabi -fno-math-errno
   $<$<CONFIG:Release>:-O3>)
+
+# HDMM_NATIVE: instructions for the building machine (AVX2, AVX-512, FMA where it has them),
+# which the payload lanes of the sweep use; off for a binary meant for other machines.
+if(HDMM_NATIVE)
+  target_compile_options(hdmm_options INTERFACE -march=native)
+endif()
 
 # HDMM_SANITIZE: AddressSanitizer (with LeakSanitizer) and UndefinedBehaviorSanitizer on every
 # target linking hdmm_options; any report aborts (no recovery). scripts/sanitize.sh uses it.

@@ -5,10 +5,10 @@ namespace hdmm::emla {
 DrivetrainConstants::DrivetrainConstants(const EmlaParams& p)
     : compliance_m_N(1.0 / p.seriesStiffness_N_m()), voltage_limit_V(p.voltageLimit_V()) {}
 
-template EmlaSample<double> mechanicalSide(const EmlaParams&, const DrivetrainConstants&,
-                                           const LoadPoint<double>&);
-template EmlaSample<Dual> mechanicalSide(const EmlaParams&, const DrivetrainConstants&,
-                                         const LoadPoint<Dual>&);
+template void mechanicalSide(const EmlaParams&, const DrivetrainConstants&,
+                             const LoadPoint<double>&, EmlaSample<double>&);
+template void mechanicalSide(const EmlaParams&, const DrivetrainConstants&, const LoadPoint<Dual>&,
+                             EmlaSample<Dual>&);
 template void electricalSide(const EmlaParams&, const EvaluationOptions&, const double&,
                              const double&, EmlaSample<double>&);
 template void electricalSide(const EmlaParams&, const EvaluationOptions&, const Dual&, const Dual&,

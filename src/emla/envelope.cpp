@@ -4,30 +4,39 @@
 
 namespace hdmm::emla {
 
-void EnvelopeAccumulator::add(const EmlaSample<double>& s) {
-  add(s.current_A, s.voltage_V, s.motor_speed_rad_s, s.flags);
-}
-
-void EnvelopeAccumulator::add(double i, double v, double w, unsigned flags) {
-  u_.peak_current_A = std::max(u_.peak_current_A, i);
-  u_.peak_voltage_V = std::max(u_.peak_voltage_V, v);
-  u_.peak_motor_speed_rad_s = std::max(u_.peak_motor_speed_rad_s, std::abs(w));
+template <class R>
+void BasicEnvelopeAccumulator<R>::add(const R& i, const R& v, const R& w, const FlagsOf<R>& flags) {
+  using std::abs;
+  using std::max;
+  peak_current_A_ = max(peak_current_A_, i);
+  peak_voltage_V_ = max(peak_voltage_V_, v);
+  peak_speed_rad_s_ = max(peak_speed_rad_s_, R(abs(w)));
   sum_i2_ += i * i;
-  if (flags & (kCurrentLimit | kVoltageLimit | kSpeedLimit)) ++u_.samples_outside_peak;
-  if (flags & kOutsideContinuous) ++u_.samples_outside_continuous;
-  if (flags & kSelfLocking) ++u_.samples_self_locking;
+  countIf(outside_peak_, hasFlag(flags, kCurrentLimit | kVoltageLimit | kSpeedLimit));
+  countIf(outside_continuous_, hasFlag(flags, kOutsideContinuous));
+  countIf(self_locking_, hasFlag(flags, kSelfLocking));
   ++samples_;
 }
 
-EnvelopeUse EnvelopeAccumulator::use(const EmlaParams& p) const {
-  EnvelopeUse u = u_;
-  if (samples_ > 0) u.rms_current_A = std::sqrt(sum_i2_ / static_cast<double>(samples_));
+template <class R>
+EnvelopeUse BasicEnvelopeAccumulator<R>::use(const EmlaParams& p, int l) const {
+  EnvelopeUse u;
+  u.peak_current_A = lane(peak_current_A_, l);
+  u.peak_voltage_V = lane(peak_voltage_V_, l);
+  u.peak_motor_speed_rad_s = lane(peak_speed_rad_s_, l);
+  u.samples_outside_peak = static_cast<std::size_t>(lane(outside_peak_, l));
+  u.samples_outside_continuous = static_cast<std::size_t>(lane(outside_continuous_, l));
+  u.samples_self_locking = static_cast<std::size_t>(lane(self_locking_, l));
+  if (samples_ > 0) u.rms_current_A = std::sqrt(lane(sum_i2_, l) / static_cast<double>(samples_));
   u.peak_current_use = u.peak_current_A / p.motor.peak_current_A;
   u.rms_current_use = u.rms_current_A / p.motor.rated_current_A;
   u.voltage_use = u.peak_voltage_V / p.voltageLimit_V();
   u.speed_use = u.peak_motor_speed_rad_s / p.motor.max_speed_rad_s;
   return u;
 }
+
+template class BasicEnvelopeAccumulator<double>;
+template class BasicEnvelopeAccumulator<Lanes>;
 
 EnvelopeUse envelopeUse(const EmlaParams& p, const std::vector<EmlaSample<double>>& series) {
   EnvelopeAccumulator acc;

@@ -17,16 +17,18 @@ ActuatorStream<S>::ActuatorStream(const emla::EmlaParams& p, const AffineLoads& 
       options_(eo),
       n_(L.samples()) {
   // The efficiency threshold depends on the cycle's peak |P_load|: a cheap pass ahead.
-  const double mv = value(m);
-  double peak = 0;
+  using std::abs;
+  using std::max;
+  const RealOf<S> mv = value(m);
+  RealOf<S> peak = 0.0;
   for (std::size_t k = 0; k < n_; ++k)
-    peak = std::max(peak, std::abs((L.f0_N[a][k] + mv * L.f1_N_kg[a][k]) * L.speed_m_s[a][k]));
+    peak = max(peak, abs((L.f0_N[a][k] + mv * L.f1_N_kg[a][k]) * L.speed_m_s[a][k]));
   threshold_W_ = efficiencyThreshold_W(mo, peak);
 }
 
 template <class S>
 void ActuatorStream<S>::mechanical(std::size_t k, emla::EmlaSample<S>& out) const {
-  out = emla::mechanicalSide(*params_, constants_, loadPoint(*loads_, actuator_, k, payload_));
+  emla::mechanicalSide(*params_, constants_, loadPoint(*loads_, actuator_, k, payload_), out);
 }
 
 template <class S>
@@ -67,5 +69,6 @@ bool ActuatorStream<S>::next() {
 
 template class ActuatorStream<double>;
 template class ActuatorStream<Dual>;
+template class ActuatorStream<LaneDual>;
 
 }  // namespace hdmm::study

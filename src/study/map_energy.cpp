@@ -7,32 +7,40 @@
 namespace hdmm::study {
 namespace {
 
-// Index i and weight w with x between grid[i] and grid[i + 1], clamped; the grid is uniform.
-void locate(const std::vector<double>& grid, double x, std::size_t& i, double& w) {
-  const std::size_t last = grid.size() - 2;
-  x = std::clamp(x, grid.front(), grid.back());
-  const double step = grid[1] - grid[0];
-  i = std::min(static_cast<std::size_t>((x - grid.front()) * (1.0 / step)), last);
-  // Rounding of the grid points: move to the cell that really holds x.
-  if (i > 0 && x < grid[i]) --i;
-  if (i < last && x >= grid[i + 1]) ++i;
-  w = (x - grid[i]) / (grid[i + 1] - grid[i]);
+// Index i and weight w with x between grid[i] and grid[i + 1], clamped; the grid is uniform,
+// so both come from (x - x_0) / step. R is double or Lanes (an index per lane).
+template <class R>
+void locate(const std::vector<double>& grid, R x, IntsOf<R>& i, R& w) {
+  using std::max;
+  using std::min;
+  using Index = IntsOf<R>;
+  x = min(max(x, R(grid.front())), R(grid.back()));
+  const R t = (x - grid.front()) * (1.0 / (grid[1] - grid[0]));
+  i = min(Index(toIndex(t)), Index(grid.size() - 2));
+  w = t - toReal(i);
 }
 
 // The grid cell of (f, v) and its bilinear weights, shared by both maps.
+template <class R>
 struct Cell {
-  std::size_t i, j, n;
-  double wf, wv;
-  double of(const std::vector<double>& z) const {
-    const double a = z[i * n + j], b = z[i * n + j + 1], c = z[(i + 1) * n + j],
-                 d = z[(i + 1) * n + j + 1];
+  IntsOf<R> i;
+  std::size_t j, n;
+  R wf;
+  double wv;
+  R of(const std::vector<double>& z) const {
+    using Index = IntsOf<R>;
+    const Index row = i * Index(n) + Index(j);
+    const double* p = z.data();
+    const R a = gather(p, row), b = gather(p, row + Index(1)), c = gather(p, row + Index(n)),
+            d = gather(p, row + Index(n + 1));
     return (1 - wf) * ((1 - wv) * a + wv * b) + wf * ((1 - wv) * c + wv * d);
   }
 };
 
-Cell cellOf(const PowerMap& m, double f, double v) {
+template <class R>
+Cell<R> cellOf(const PowerMap& m, R f, double v) {
   if (v < 0) f = -f, v = -v;  // (f, v) ~ (-f, -v)
-  Cell c{0, 0, m.speed_m_s.size(), 0, 0};
+  Cell<R> c{0, 0, m.speed_m_s.size(), 0.0, 0.0};
   locate(m.force_N, f, c.i, c.wf);
   locate(m.speed_m_s, v, c.j, c.wv);
   return c;
@@ -40,9 +48,11 @@ Cell cellOf(const PowerMap& m, double f, double v) {
 
 }  // namespace
 
-double PowerMap::dcPower(double f, double v) const { return cellOf(*this, f, v).of(dc_power_W); }
+double PowerMap::dcPower(double f, double v) const {
+  return cellOf<double>(*this, f, v).of(dc_power_W);
+}
 double PowerMap::dcEfficiency(double f, double v) const {
-  return cellOf(*this, f, v).of(efficiency);
+  return cellOf<double>(*this, f, v).of(efficiency);
 }
 
 PowerMap buildPowerMap(const emla::EmlaParams& p, double vmax, double fmax, int ns, int nf,
@@ -67,17 +77,22 @@ PowerMap buildPowerMap(const emla::EmlaParams& p, double vmax, double fmax, int 
   return m;
 }
 
-void MapEnergyAccumulator::add(double w, double f, double v) {
-  const Cell cell = cellOf(*map_, f, v);
-  const double p = f * v, eta = cell.of(map_->efficiency);
-  double paper = 0;
-  if (p > 0 && eta > 0) paper = p / eta;
-  if (p < 0 && std::isfinite(eta)) paper = p * eta;
-  double dc = cell.of(map_->dc_power_W);
-  if (!regen_) paper = std::max(paper, 0.0), dc = std::max(dc, 0.0);
-  e_.paper_J += w * paper;
-  e_.power_map_J += w * dc;
+template <class R>
+void BasicMapEnergyAccumulator<R>::add(double w, const R& f, double v) {
+  using std::isfinite;
+  using std::max;
+  const Cell<R> cell = cellOf(*map_, f, v);
+  const R p = f * v, eta = cell.of(map_->efficiency);
+  R paper = select(p > 0.0 && eta > 0.0, R(p / eta), R(0.0));
+  paper = select(p < 0.0 && isfinite(eta), R(p * eta), paper);
+  R dc = cell.of(map_->dc_power_W);
+  if (!regen_) paper = max(paper, R(0.0)), dc = max(dc, R(0.0));
+  paper_J_ += w * paper;
+  power_map_J_ += w * dc;
 }
+
+template class BasicMapEnergyAccumulator<double>;
+template class BasicMapEnergyAccumulator<Lanes>;
 
 MapEnergies mapEnergies(const PowerMap& map, const std::vector<double>& f,
                         const std::vector<double>& v, double dt, bool regen) {

@@ -1,6 +1,7 @@
 #include "hdmm/study/sweep.hpp"
 
 #include <algorithm>
+#include <array>
 #include <atomic>
 #include <cmath>
 #include <cstdio>
@@ -109,6 +110,44 @@ struct PayloadOutcome {
   bool step_lost_in_rounding = false;
 };
 
+// The finite-difference checks of one payload: two double streams at m + h and m - h, run in
+// lockstep with the exact one, so that branch switches are seen sample by sample.
+class CentralCheck {
+ public:
+  CentralCheck(const emla::EmlaParams& p, const AffineLoads& L, std::size_t a, double m,
+               const SweepOptions& o)
+      : m_(m),
+        h_(centralDifferenceStep_kg(m)),
+        low_(std::max(m - h_, 0.0)),
+        up_(p, L, a, m + h_, o.emla, o.metrics),
+        down_(p, L, a, low_, o.emla, o.metrics) {}
+  // Advances both; true where the sample has the same branch in both.
+  bool next() {
+    up_.next();
+    down_.next();
+    const bool same = sameBranch(up_, down_);
+    switching_ += !same;
+    return same;
+  }
+  void finish(ActuatorPoint& p) const {
+    const MetricSummary<double> su = up_.summary(), sd = down_.summary();
+    p.central_per_kg = difference(asScalars(su), asScalars(sd), m_ + h_ - low_);
+    p.checked = true;
+    p.switching_samples = switching_;
+    p.smooth = switching_ == 0 && su.peak_force_sample == sd.peak_force_sample;
+  }
+
+ private:
+  double m_, h_, low_;
+  ActuatorStream<double> up_, down_;
+  std::size_t switching_ = 0;
+};
+
+// The trapezoidal weight of sample k of n.
+double trapezoidalWeight(std::size_t k, std::size_t n, double dt) {
+  return (k == 0 || k + 1 == n) ? 0.5 * dt : dt;
+}
+
 class PayloadEvaluator {
  public:
   PayloadEvaluator(const std::vector<emla::EmlaParams>& emlas, const AffineLoads& loads,
@@ -130,68 +169,80 @@ class PayloadEvaluator {
         1, static_cast<std::size_t>(std::lround(1.0 / (o.output_rate_hz * loads.dt_s))));
   }
 
-  PayloadOutcome evaluate(double m, bool keep_series) const {
+  // One payload streamed alone, with its time series kept.
+  PayloadOutcome evaluateWithSeries(double m) const {
+    PayloadOutcome out = start(m);
+    for (std::size_t a = 0; a < emlas_.size(); ++a) add(out, a, actuator(a, m, &out.series));
+    for (std::size_t k = 0; k < loads_.samples(); k += stride_)
+      out.series.t_s.push_back(static_cast<double>(k) * loads_.dt_s);
+    return out;
+  }
+
+  // Up to kLanes payloads at once in the lanes of the exact (LaneDual) stream.
+  void evaluateLanes(const double* payloads, int count, PayloadOutcome* out) const {
+    for (int l = 0; l < count; ++l) out[l] = start(payloads[l]);
+    for (std::size_t a = 0; a < emlas_.size(); ++a) {
+      std::array<ActuatorPoint, kLanes> points = actuatorLanes(a, payloads, count);
+      for (int l = 0; l < count; ++l) add(out[l], a, points[l]);
+    }
+  }
+
+ private:
+  PayloadOutcome start(double m) const {
     PayloadOutcome out;
     out.point.payload_kg = m;
     out.series.payload_kg = m;
     if (o_.finite_difference_checks)
       out.step_problem = finiteDifferenceStepProblem(m, o_.paper_step_kg);
-    for (std::size_t a = 0; a < emlas_.size(); ++a) {
-      ActuatorPoint p = actuator(a, m, keep_series ? &out.series : nullptr);
-      if (o_.finite_difference_checks && out.step_problem.empty()) {
-        const MetricSummary<double> base = summaryAt(emlas_[a], loads_, a, m, o_);
-        const MetricSummary<double> step =
-            summaryAt(emlas_[a], loads_, a, m + o_.paper_step_kg, o_);
-        p.paper_per_kg = difference(asScalars(step), asScalars(base), (m + o_.paper_step_kg) - m);
-        // A representable step can still be lost in the metrics' rounding: psi(m + dm) ==
-        // psi(m) although dpsi/dm != 0. Undefined then, not a silent zero.
-        if (lostInRounding(p.paper_per_kg, p.exact_per_kg)) {
-          p.paper_per_kg = kUndefined;
-          out.step_lost_in_rounding = true;
-        }
-      }
-      out.point.machine_energy_J += p.value.energy_J;
-      out.point.machine_energy_per_kg += p.exact_per_kg.energy_J;
-      out.point.actuators.push_back(p);
-    }
-    if (keep_series)
-      for (std::size_t k = 0; k < loads_.samples(); k += stride_)
-        out.series.t_s.push_back(static_cast<double>(k) * loads_.dt_s);
     return out;
   }
 
- private:
-  // One actuator: the exact (dual) run streamed in lockstep with the two central-difference
-  // runs, so that branch switches are seen sample by sample without storing any series.
+  // The paper's forward difference of actuator a (when checked), then the point joins out.
+  void add(PayloadOutcome& out, std::size_t a, ActuatorPoint p) const {
+    const double m = out.point.payload_kg;
+    if (o_.finite_difference_checks && out.step_problem.empty()) {
+      const MetricSummary<double> base = summaryAt(emlas_[a], loads_, a, m, o_);
+      const MetricSummary<double> step = summaryAt(emlas_[a], loads_, a, m + o_.paper_step_kg, o_);
+      p.paper_per_kg = difference(asScalars(step), asScalars(base), (m + o_.paper_step_kg) - m);
+      // A representable step can still be lost in the metrics' rounding: psi(m + dm) ==
+      // psi(m) although dpsi/dm != 0. Undefined then, not a silent zero.
+      if (lostInRounding(p.paper_per_kg, p.exact_per_kg)) {
+        p.paper_per_kg = kUndefined;
+        out.step_lost_in_rounding = true;
+      }
+    }
+    out.point.machine_energy_J += p.value.energy_J;
+    out.point.machine_energy_per_kg += p.exact_per_kg.energy_J;
+    out.point.actuators.push_back(p);
+  }
+
+  // The point of one actuator from its exact summary; the checks are filled in by the caller.
+  static ActuatorPoint pointOf(const MetricSummary<Dual>& summary) {
+    ActuatorPoint p;
+    p.value = values(summary);
+    p.exact_per_kg = derivatives(summary);
+    p.central_per_kg = kUndefined;
+    p.paper_per_kg = kUndefined;
+    return p;
+  }
+
+  // One actuator at one payload, its decimated series kept.
   ActuatorPoint actuator(std::size_t a, double m, SeriesPoint* series) const {
     const emla::EmlaParams& params = emlas_[a];
-    const bool checks = o_.finite_difference_checks;
-    const double h = centralDifferenceStep_kg(m), low = std::max(m - h, 0.0);
     ActuatorStream<Dual> exact(params, loads_, a, seededPayload<Dual>(m), o_.emla, o_.metrics);
-    std::optional<ActuatorStream<double>> up, down;
-    if (checks) {
-      up.emplace(params, loads_, a, m + h, o_.emla, o_.metrics);
-      down.emplace(params, loads_, a, low, o_.emla, o_.metrics);
-    }
+    std::optional<CentralCheck> check;
+    if (o_.finite_difference_checks) check.emplace(params, loads_, a, m, o_);
     emla::EnvelopeAccumulator envelope;
     MapEnergyAccumulator map_energy(maps_[a], o_.emla.regeneration_to_battery);
     SeriesActuator kept;
-    kept.checked = checks;
-    ActuatorPoint p;
+    kept.checked = check.has_value();
     const std::size_t n = loads_.samples();
-    const double dt = loads_.dt_s;
     while (exact.next()) {
       const std::size_t k = exact.sample();
-      bool same = true;
-      if (checks) {
-        up->next();
-        down->next();
-        same = sameBranch(*up, *down);
-        p.switching_samples += !same;
-      }
+      const bool same = check ? check->next() : true;
       envelope.add(exact.emla());
-      const double weight = (k == 0 || k + 1 == n) ? 0.5 * dt : dt;  // trapezoidal
-      map_energy.add(weight, exact.metric().force_N.value(), loads_.speed_m_s[a][k]);
+      map_energy.add(trapezoidalWeight(k, n, loads_.dt_s), exact.metric().force_N.value(),
+                     loads_.speed_m_s[a][k]);
       if (series && k % stride_ == 0) {
         kept.value.push_back(valueOf(exact.metric()));
         kept.per_kg.push_back(derivativeOf(exact.metric()));
@@ -199,22 +250,48 @@ class PayloadEvaluator {
         kept.emla.push_back(valueOf(exact.emla()));
       }
     }
-    const MetricSummary<Dual> summary = exact.summary();
-    p.value = values(summary);
-    p.exact_per_kg = derivatives(summary);
-    p.central_per_kg = kUndefined;
-    p.paper_per_kg = kUndefined;
-    if (checks) {
-      const MetricSummary<double> su = up->summary(), sd = down->summary();
-      p.central_per_kg = difference(asScalars(su), asScalars(sd), m + h - low);
-      p.checked = true;
-      p.smooth = p.switching_samples == 0 && su.peak_force_sample == sd.peak_force_sample;
-    }
+    ActuatorPoint p = pointOf(exact.summary());
+    if (check) check->finish(p);
     p.envelope = envelope.use(params);
     p.energy_paper_eta_map_J = map_energy.energies().paper_J;
     p.energy_power_map_J = map_energy.energies().power_map_J;
     if (series) series->actuators.push_back(std::move(kept));
     return p;
+  }
+
+  // One actuator at up to kLanes payloads; unused lanes repeat the last payload.
+  std::array<ActuatorPoint, kLanes> actuatorLanes(std::size_t a, const double* payloads,
+                                                  int count) const {
+    const emla::EmlaParams& params = emlas_[a];
+    Lanes m;
+    for (int l = 0; l < kLanes; ++l) m.set(l, payloads[std::min(l, count - 1)]);
+    ActuatorStream<LaneDual> exact(params, loads_, a, LaneDual(m, LaneDual::DerType(Lanes(1.0))),
+                                   o_.emla, o_.metrics);
+    std::vector<CentralCheck> checks;
+    if (o_.finite_difference_checks) {
+      checks.reserve(static_cast<std::size_t>(count));
+      for (int l = 0; l < count; ++l) checks.emplace_back(params, loads_, a, payloads[l], o_);
+    }
+    emla::BasicEnvelopeAccumulator<Lanes> envelope;
+    BasicMapEnergyAccumulator<Lanes> map_energy(maps_[a], o_.emla.regeneration_to_battery);
+    const std::size_t n = loads_.samples();
+    while (exact.next()) {
+      const std::size_t k = exact.sample();
+      for (CentralCheck& c : checks) c.next();
+      envelope.add(exact.emla());
+      map_energy.add(trapezoidalWeight(k, n, loads_.dt_s), exact.metric().force_N.value(),
+                     loads_.speed_m_s[a][k]);
+    }
+    const MetricSummary<LaneDual> summary = exact.summary();
+    std::array<ActuatorPoint, kLanes> points;
+    for (int l = 0; l < count; ++l) {
+      ActuatorPoint& p = points[l] = pointOf(lane(summary, l));
+      if (!checks.empty()) checks[l].finish(p);
+      p.envelope = envelope.use(params, l);
+      p.energy_paper_eta_map_J = map_energy.energies(l).paper_J;
+      p.energy_power_map_J = map_energy.energies(l).power_map_J;
+    }
+    return points;
   }
 
   const std::vector<emla::EmlaParams>& emlas_;
@@ -249,21 +326,47 @@ SweepResult runSweep(const std::vector<emla::EmlaParams>& emlas, const AffineLoa
   if (n == 0) return result;
   const PayloadEvaluator evaluator(emlas, loads, o);
   std::vector<PayloadOutcome> outcomes(n);
+  // Work units in grid order: a payload whose series is kept alone, the others in runs of up
+  // to kLanes (lanes of one stream). Fixed by the grid, so the same for any thread count.
+  struct Unit {
+    std::size_t first;
+    int count;
+    bool series;
+  };
+  std::vector<Unit> units;
+  for (std::size_t i = 0; i < n; ++i) {
+    const double m = o.payloads_kg[i];
+    if (std::find(o.series_payloads_kg.begin(), o.series_payloads_kg.end(), m) !=
+        o.series_payloads_kg.end()) {
+      units.push_back({i, 1, true});
+      continue;
+    }
+    if (units.empty() || units.back().series || units.back().count == kLanes)
+      units.push_back({i, 0, false});
+    ++units.back().count;
+  }
   std::atomic<std::size_t> next{0}, done{0};
   std::atomic<bool> cancel{false};
   std::size_t reported = 0;  // by the calling thread
   const auto work = [&](bool report) {
-    for (std::size_t i; !cancel && (i = next++) < n;) {
-      const double m = o.payloads_kg[i];
-      const bool keep = std::find(o.series_payloads_kg.begin(), o.series_payloads_kg.end(), m) !=
-                        o.series_payloads_kg.end();
-      outcomes[i] = evaluator.evaluate(m, keep);
-      const std::size_t finished = ++done;
+    for (std::size_t u; !cancel && (u = next++) < units.size();) {
+      const Unit& unit = units[u];
+      if (unit.series) {
+        outcomes[unit.first] = evaluator.evaluateWithSeries(o.payloads_kg[unit.first]);
+      } else {
+        std::array<double, kLanes> m{};  // consecutive grid payloads
+        for (int l = 0; l < unit.count; ++l) m[l] = o.payloads_kg[unit.first + l];
+        std::array<PayloadOutcome, kLanes> batch;
+        evaluator.evaluateLanes(m.data(), unit.count, batch.data());
+        for (int l = 0; l < unit.count; ++l)
+          outcomes[unit.first + static_cast<std::size_t>(l)] = std::move(batch[l]);
+      }
+      const std::size_t finished = done += static_cast<std::size_t>(unit.count);
       if (report && progress) progress(reported = finished, n);
     }
   };
   const std::size_t extra =
-      std::min<std::size_t>(static_cast<std::size_t>(std::max(o.threads, 1)) - 1, n - 1);
+      std::min<std::size_t>(static_cast<std::size_t>(std::max(o.threads, 1)) - 1, units.size() - 1);
   std::vector<std::exception_ptr> errors(extra + 1);
   const auto guarded = [&](std::size_t t) {
     try {

@@ -100,6 +100,49 @@ void expectIdentical(const Scalars& a, const Scalars& b, const std::string& what
   EXPECT_TRUE(std::memcmp(&a, &b, sizeof a) == 0) << what;
 }
 
+// Payloads in lanes (kLanes per stream, the last unit part-filled) against the same payloads
+// streamed one by one (as payloads whose series are kept are): every summary, its exact
+// derivative, the envelope use and the map energies to 1e-12 relative; the finite-difference
+// checks, computed the same way on both, identical.
+TEST(Sweep, LanesMatchOnePayloadStreams) {
+  SweepOptions o = grid({}, 1);
+  for (int i = 0; i < 2 * kLanes + 3; ++i) o.payloads_kg.push_back(11.1 * i);
+  const SweepResult in_lanes = runSweep(ref().in.emlas, ref().loads, o);
+  o.series_payloads_kg = o.payloads_kg;
+  const SweepResult alone = runSweep(ref().in.emlas, ref().loads, o);
+  ASSERT_EQ(in_lanes.points.size(), o.payloads_kg.size());
+  ASSERT_EQ(alone.series.size(), o.payloads_kg.size());
+  ASSERT_TRUE(in_lanes.series.empty());
+  const auto scalars = [](const Scalars& x, const Scalars& y, double floor, const std::string& at) {
+    expectRelative(x.peak_force_N, y.peak_force_N, floor, at + " peak force");
+    expectRelative(x.rms_force_N, y.rms_force_N, floor, at + " rms force");
+    expectRelative(x.peak_speed_m_s, y.peak_speed_m_s, floor, at + " peak speed");
+    expectRelative(x.peak_power_W, y.peak_power_W, floor, at + " peak power");
+    expectRelative(x.energy_J, y.energy_J, floor, at + " energy");
+    expectRelative(x.mean_efficiency_dc, y.mean_efficiency_dc, floor, at + " mean efficiency");
+    expectRelative(x.share_outside_continuous, y.share_outside_continuous, 0.0, at + " share");
+  };
+  for (std::size_t i = 0; i < o.payloads_kg.size(); ++i)
+    for (std::size_t a = 0; a < ref().in.emlas.size(); ++a) {
+      const ActuatorPoint &x = in_lanes.points[i].actuators[a], &y = alone.points[i].actuators[a];
+      const std::string at =
+          "payload " + std::to_string(o.payloads_kg[i]) + " actuator " + ref().in.emlas[a].name;
+      scalars(x.value, y.value, 0.0, at);
+      scalars(x.exact_per_kg, y.exact_per_kg, 1e-12 * std::abs(y.value.energy_J), at + " d/dm");
+      expectIdentical(x.central_per_kg, y.central_per_kg, at);
+      expectIdentical(x.paper_per_kg, y.paper_per_kg, at);
+      EXPECT_EQ(x.switching_samples, y.switching_samples) << at;
+      EXPECT_EQ(x.smooth, y.smooth) << at;
+      expectRelative(x.envelope.peak_current_A, y.envelope.peak_current_A, 0.0, at + " peak i");
+      expectRelative(x.envelope.rms_current_A, y.envelope.rms_current_A, 0.0, at + " rms i");
+      expectRelative(x.envelope.peak_voltage_V, y.envelope.peak_voltage_V, 0.0, at + " peak v");
+      EXPECT_EQ(x.envelope.samples_outside_peak, y.envelope.samples_outside_peak) << at;
+      EXPECT_EQ(x.envelope.samples_outside_continuous, y.envelope.samples_outside_continuous);
+      expectRelative(x.energy_paper_eta_map_J, y.energy_paper_eta_map_J, 0.0, at + " eta map");
+      expectRelative(x.energy_power_map_J, y.energy_power_map_J, 0.0, at + " power map");
+    }
+}
+
 TEST(Sweep, ResultsAreBitIdenticalOnOneAndTwoThreads) {
   SweepOptions o = grid({}, 1);
   for (int i = 0; i <= 10; ++i) o.payloads_kg.push_back(20.0 * i);

@@ -48,8 +48,8 @@ struct EmlaSample {
   S inverter_conduction_loss_W = S(0), inverter_switching_loss_W = S(0);
   // Rates of stored energy, W.
   S kinetic_rate_W = S(0), magnetic_rate_W = S(0), elastic_rate_W = S(0);
-  CurrentRegime regime = CurrentRegime::Mtpa;
-  unsigned flags = 0;
+  RegimeOf<S> regime = regimeWhere<S>(MaskOf<S>{});
+  FlagsOf<S> flags{};
 
   S totalLoss_W() const {
     return screw_loss_W + gearbox_loss_W + planetary_loss_W + motor_friction_loss_W + iron_loss_W +
@@ -66,10 +66,18 @@ struct DrivetrainConstants {
   double voltage_limit_V;  // V_dc / sqrt(3)
 };
 
-// Mechanical chain and current references of one sample (no di/dt yet).
+// Mechanical chain and current references of one sample (no di/dt yet), written into s in
+// place (an EmlaSample of the payload lanes is kilobytes: no temporary in the hot loop).
+template <class S>
+void mechanicalSide(const EmlaParams& p, const DrivetrainConstants& constants,
+                    const LoadPoint<S>& load, EmlaSample<S>& s);
 template <class S>
 EmlaSample<S> mechanicalSide(const EmlaParams& p, const DrivetrainConstants& constants,
-                             const LoadPoint<S>& load);
+                             const LoadPoint<S>& load) {
+  EmlaSample<S> s;
+  mechanicalSide(p, constants, load, s);
+  return s;
+}
 template <class S>
 EmlaSample<S> mechanicalSide(const EmlaParams& p, const LoadPoint<S>& load) {
   return mechanicalSide(p, DrivetrainConstants(p), load);
@@ -88,11 +96,11 @@ EmlaSample<S> steadyState(const EmlaParams& p, const S& force_N, const S& speed_
 // at the ends. The streaming evaluators use the same two formulas sample by sample.
 template <class S>
 S centralRate(const S& before, const S& after, double dt) {
-  return (after - before) / (2 * dt);
+  return (after - before) * (0.5 / dt);
 }
 template <class S>
 S oneSidedRate(const S& first, const S& second, double dt) {
-  return (second - first) / dt;
+  return (second - first) * (1.0 / dt);
 }
 template <class S>
 std::vector<S> sampledRate(const std::vector<S>& x, double dt) {

@@ -12,20 +12,20 @@ template <class S>
 S magnitude(const S& a, const S& b) {
   using std::sqrt;
   const S n2 = a * a + b * b;
-  return value(n2) > 0 ? S(sqrt(n2)) : S(0);
+  return select(value(n2) > 0.0, S(sqrt(n2)), S(0));
 }
 
 template <class S>
 S sign(const S& x) {
-  return value(x) > 0 ? S(1) : (value(x) < 0 ? S(-1) : S(0));
+  return select(value(x) > 0.0, S(1), select(value(x) < 0.0, S(-1), S(0)));
 }
 
 }  // namespace detail
 
 template <class S>
-EmlaSample<S> mechanicalSide(const EmlaParams& p, const DrivetrainConstants& k,
-                             const LoadPoint<S>& load) {
-  EmlaSample<S> s;
+void mechanicalSide(const EmlaParams& p, const DrivetrainConstants& k, const LoadPoint<S>& load,
+                    EmlaSample<S>& s) {
+  s.flags = FlagsOf<S>{};
   const double c = k.compliance_m_N;
   // Series spring: the nut leads the rod by f / c_eq.
   Shaft<S> nut{load.speed_m_s + load.force_rate_N_s * c,
@@ -55,14 +55,14 @@ EmlaSample<S> mechanicalSide(const EmlaParams& p, const DrivetrainConstants& k,
   s.planetary_loss_W = planetary.loss();
   s.kinetic_rate_W = screw.kinetic_rate + gearbox.kinetic_rate + planetary.kinetic_rate +
                      m.rotor_inertia_kg_m2 * w * wdot;
-  if (screw.self_locked || gearbox.self_locked || planetary.self_locked) s.flags |= kSelfLocking;
+  setFlag(s.flags, screw.self_locked || gearbox.self_locked || planetary.self_locked, kSelfLocking);
   const DqCurrents<S> i = currentReference(m, s.motor_torque_N_m, w, k.voltage_limit_V);
   s.i_d_A = i.i_d;
   s.i_q_A = i.i_q;
   s.regime = i.regime;
-  if (i.voltage_limited) s.flags |= kVoltageLimit;
-  if (std::abs(value(w)) > m.max_speed_rad_s) s.flags |= kSpeedLimit;
-  return s;
+  using std::abs;
+  setFlag(s.flags, i.voltage_limited, kVoltageLimit);
+  setFlag(s.flags, abs(value(w)) > m.max_speed_rad_s, kSpeedLimit);
 }
 
 template <class S>
@@ -84,16 +84,18 @@ void electricalSide(const EmlaParams& p, const EvaluationOptions& o, const S& di
   s.line_voltage_rms_V = std::sqrt(1.5) * s.voltage_V;
   s.line_current_rms_A = s.current_A * std::sqrt(0.5);
   const S va = s.voltage_V * s.current_A;
-  s.power_factor = value(va) > 0 ? S(s.terminal_power_W / (1.5 * va)) : S(1);
+  s.power_factor = select(value(va) > 0.0, S(s.terminal_power_W / (1.5 * va)), S(1));
   const InverterLoss<S> inv = inverterLoss(p.inverter, p.dc_bus_voltage_V, s.current_A);
   s.inverter_conduction_loss_W = inv.conduction;
   s.inverter_switching_loss_W = inv.switching;
   s.dc_power_W = s.terminal_power_W + inv.total();
-  const bool regen = value(s.dc_power_W) < 0;
-  s.battery_power_W = regen && !o.regeneration_to_battery ? S(0) : s.dc_power_W;
-  s.brake_power_W = regen && !o.regeneration_to_battery ? S(-s.dc_power_W) : S(0);
-  if (value(s.current_A) > m.peak_current_A * (1 + 1e-9)) s.flags |= kCurrentLimit;
-  if (value(s.current_A) > m.rated_current_A * (1 + 1e-9)) s.flags |= kOutsideContinuous;
+  // Regeneration into a brake resistor where it does not go to the battery.
+  MaskOf<S> braking{};
+  if (!o.regeneration_to_battery) braking = value(s.dc_power_W) < 0.0;
+  s.battery_power_W = select(braking, S(0), s.dc_power_W);
+  s.brake_power_W = select(braking, S(-s.dc_power_W), S(0));
+  setFlag(s.flags, value(s.current_A) > m.peak_current_A * (1 + 1e-9), kCurrentLimit);
+  setFlag(s.flags, value(s.current_A) > m.rated_current_A * (1 + 1e-9), kOutsideContinuous);
 }
 
 template <class S>

@@ -21,21 +21,26 @@ struct EnvelopeUse {
 };
 
 // Accumulated sample by sample (streaming); envelopeUse() of a stored series uses it too.
-class EnvelopeAccumulator {
+// R is double, or Lanes for the payload lanes (then use() gives one lane).
+template <class R>
+class BasicEnvelopeAccumulator {
  public:
-  void add(const EmlaSample<double>& s);
   template <class S>
   void add(const EmlaSample<S>& s) {
-    add(s.current_A.value(), s.voltage_V.value(), s.motor_speed_rad_s.value(), s.flags);
+    add(value(s.current_A), value(s.voltage_V), value(s.motor_speed_rad_s), s.flags);
   }
-  EnvelopeUse use(const EmlaParams& p) const;
+  EnvelopeUse use(const EmlaParams& p, int lane = 0) const;
 
  private:
-  void add(double current_A, double voltage_V, double motor_speed_rad_s, unsigned flags);
-  EnvelopeUse u_;
-  double sum_i2_ = 0;
+  void add(const R& current_A, const R& voltage_V, const R& motor_speed_rad_s,
+           const FlagsOf<R>& flags);
+  R peak_current_A_ = 0.0, peak_voltage_V_ = 0.0, peak_speed_rad_s_ = 0.0, sum_i2_ = 0.0;
+  IntsOf<R> outside_peak_ = 0, outside_continuous_ = 0, self_locking_ = 0;
   std::size_t samples_ = 0;
 };
+using EnvelopeAccumulator = BasicEnvelopeAccumulator<double>;
+extern template class BasicEnvelopeAccumulator<double>;
+extern template class BasicEnvelopeAccumulator<Lanes>;
 
 EnvelopeUse envelopeUse(const EmlaParams& p, const std::vector<EmlaSample<double>>& series);
 

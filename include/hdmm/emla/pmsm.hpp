@@ -11,17 +11,29 @@
 // Roots are found in double; for dual numbers one Newton step on the same equations carries
 // the exact derivatives (implicit function theorem).
 #include "hdmm/emla/params.hpp"
+#include "hdmm/scalar/lanes.hpp"
 #include "hdmm/spatial/types.hpp"
 
 namespace hdmm::emla {
 
 enum class CurrentRegime { Mtpa, FieldWeakening };
+// The regime per sample; per lane (the enum's values) for the payload lanes.
+template <class S>
+using RegimeOf = std::conditional_t<kIsLanes<S>, LaneInts, CurrentRegime>;
+template <class S>
+RegimeOf<S> regimeWhere(const MaskOf<S>& field_weakening) {
+  if constexpr (kIsLanes<S>)
+    return select(field_weakening, LaneInts(static_cast<int>(CurrentRegime::FieldWeakening)),
+                  LaneInts(static_cast<int>(CurrentRegime::Mtpa)));
+  else
+    return field_weakening ? CurrentRegime::FieldWeakening : CurrentRegime::Mtpa;
+}
 
 template <class S>
 struct DqCurrents {
   S i_d = S(0), i_q = S(0);
-  CurrentRegime regime = CurrentRegime::Mtpa;
-  bool voltage_limited = false;  // |v| > V_max even at the largest allowed field weakening
+  RegimeOf<S> regime = regimeWhere<S>(MaskOf<S>{});
+  MaskOf<S> voltage_limited{};  // |v| > V_max even at the largest allowed field weakening
 };
 
 template <class S>

@@ -9,6 +9,7 @@
 // A self-locking screw (eta_b <= 0) cannot be back-driven: the motor must drive the motion
 // even when the load pulls, and the sample is flagged.
 #include "hdmm/emla/params.hpp"
+#include "hdmm/scalar/lanes.hpp"
 #include "hdmm/spatial/types.hpp"
 
 namespace hdmm::emla {
@@ -23,7 +24,7 @@ struct StageFlow {
   Shaft<S> in;
   S power_in = S(0), power_out = S(0);
   S transmission_loss = S(0), viscous_loss = S(0), kinetic_rate = S(0);
-  bool backdriven = false, self_locked = false;
+  MaskOf<S> backdriven{}, self_locked{};
   S loss() const { return transmission_loss + viscous_loss; }
 };
 

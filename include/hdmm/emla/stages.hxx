@@ -10,15 +10,20 @@ namespace detail {
 
 // Torque at the input of an ideal ratio N that transmits tau_out at omega_out, with the
 // direction-dependent efficiency. Holding (no motion) takes the smaller, back-driving torque.
+// Branch-free (every case, then select), so that it runs on payload lanes too.
 template <class S>
 S transmittedTorque(double N, double eta_f, double eta_b, const S& tau_out, const S& omega_out,
-                    bool& backdriven, bool& self_locked) {
-  const double p = value(tau_out) * value(omega_out);
-  backdriven = p < 0 || (p == 0 && value(tau_out) != 0);
-  if (!backdriven) return tau_out / (N * eta_f);
-  self_locked = eta_b <= 0 && p < 0;
-  if (p == 0) return tau_out * (eta_b > 0 ? eta_b : 0.0) / N;
-  return tau_out * (eta_b / N);
+                    MaskOf<S>& backdriven, MaskOf<S>& self_locked) {
+  const RealOf<S> p = value(tau_out) * value(omega_out);
+  const MaskOf<S> holding = p == 0.0;
+  backdriven = p < 0.0 || (holding && value(tau_out) != 0.0);
+  self_locked = MaskOf<S>{};
+  if (eta_b <= 0) self_locked = p < 0.0;
+  // Constant factors first: no division per sample.
+  const S forward = tau_out * (1.0 / (N * eta_f));
+  const S held = tau_out * ((eta_b > 0 ? eta_b : 0.0) / N);
+  const S back = tau_out * (eta_b / N);
+  return select(backdriven, select(holding, held, back), forward);
 }
 
 }  // namespace detail

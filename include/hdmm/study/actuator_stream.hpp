@@ -19,8 +19,9 @@ class ActuatorStream {
                  const S& payload_kg, const emla::EvaluationOptions& emla_options = {},
                  const MetricOptions& metric_options = {});
 
-  // Evaluates the next sample; false once every sample has been evaluated.
-  bool next();
+  // Evaluates the next sample; false once every sample has been evaluated. Flattened: the
+  // whole chain is inlined into it, so that the lanes stay in registers between the stages.
+  [[gnu::flatten]] bool next();
 
   std::size_t sample() const { return k_ - 1; }  // the sample just evaluated
   std::size_t samples() const { return n_; }
@@ -37,7 +38,7 @@ class ActuatorStream {
   std::size_t actuator_;
   S payload_;
   emla::EvaluationOptions options_;
-  double threshold_W_ = 0;
+  RealOf<S> threshold_W_ = 0.0;
   std::size_t n_ = 0, k_ = 0;
   // Samples k and k + 1 (the mechanical side only, for k + 1), alternating in place.
   std::array<emla::EmlaSample<S>, 2> window_;
@@ -48,5 +49,6 @@ class ActuatorStream {
 
 extern template class ActuatorStream<double>;
 extern template class ActuatorStream<Dual>;
+extern template class ActuatorStream<LaneDual>;
 
 }  // namespace hdmm::study

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "hdmm/emla/drivetrain.hpp"
+#include "hdmm/scalar/lanes.hpp"
 
 namespace hdmm::study {
 
@@ -29,18 +30,25 @@ struct MapEnergies {
 };
 
 // Accumulated sample by sample; weight_s is the sample's quadrature weight (trapezoidal).
-class MapEnergyAccumulator {
+// R is double, or Lanes for the payload lanes (one force per lane, the speed shared).
+template <class R>
+class BasicMapEnergyAccumulator {
  public:
-  MapEnergyAccumulator(const PowerMap& map, bool regeneration_to_battery)
+  BasicMapEnergyAccumulator(const PowerMap& map, bool regeneration_to_battery)
       : map_(&map), regen_(regeneration_to_battery) {}
-  void add(double weight_s, double force_N, double speed_m_s);
-  const MapEnergies& energies() const { return e_; }
+  void add(double weight_s, const R& force_N, double speed_m_s);
+  MapEnergies energies(int lane = 0) const {
+    return {hdmm::lane(paper_J_, lane), hdmm::lane(power_map_J_, lane)};
+  }
 
  private:
   const PowerMap* map_;
   bool regen_;
-  MapEnergies e_;
+  R paper_J_ = 0.0, power_map_J_ = 0.0;
 };
+using MapEnergyAccumulator = BasicMapEnergyAccumulator<double>;
+extern template class BasicMapEnergyAccumulator<double>;
+extern template class BasicMapEnergyAccumulator<Lanes>;
 
 MapEnergies mapEnergies(const PowerMap& map, const std::vector<double>& force_N,
                         const std::vector<double>& speed_m_s, double dt_s,

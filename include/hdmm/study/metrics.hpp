@@ -19,18 +19,18 @@ struct MetricSample {
   S power_W = S(0), force_N = S(0);
   S battery_power_W = S(0), energy_J = S(0);  // energy: cumulative to this sample
   S efficiency_terminal = S(0), efficiency_dc = S(0);
-  bool efficiency_defined = false;
-  bool generating = false;  // power flows from the load
+  MaskOf<S> efficiency_defined{};
+  MaskOf<S> generating{};  // power flows from the load
 };
 
 template <class S>
 struct MetricSummary {
   S peak_force_N = S(0), rms_force_N = S(0);
   S peak_speed_m_s = S(0), peak_power_W = S(0);
-  S energy_J = S(0);                    // per cycle, at the battery
-  S mean_efficiency_dc = S(0);          // weighted by |load energy| over defined samples
-  double share_outside_continuous = 0;  // of the time; a step function of the payload
-  std::size_t peak_force_sample = 0;
+  S energy_J = S(0);                         // per cycle, at the battery
+  S mean_efficiency_dc = S(0);               // weighted by |load energy| over defined samples
+  RealOf<S> share_outside_continuous = 0.0;  // of the time; a step function of the payload
+  IntsOf<S> peak_force_sample = 0;
 };
 
 struct MetricOptions {
@@ -40,27 +40,38 @@ struct MetricOptions {
   double efficiency_threshold_fraction = 0.02;
 };
 
-// The efficiency threshold of a cycle whose peak |P_load| is peak_load_power_W.
-double efficiencyThreshold_W(const MetricOptions& options, double peak_load_power_W);
+// The efficiency threshold of a cycle whose peak |P_load| is peak_load_power_W (per lane for
+// the payload lanes).
+template <class R>
+R efficiencyThreshold_W(const MetricOptions& options, const R& peak_load_power_W) {
+  using std::max;
+  return max(R(options.efficiency_threshold_W),
+             R(options.efficiency_threshold_fraction * peak_load_power_W));
+}
 
 // The metrics of one sample from its EMLA sample; `previous` is the sample before (for the
 // cumulative energy, trapezoidal rule), null at the first.
 template <class S>
 MetricSample<S> metricSample(const emla::EmlaSample<S>& emla, const S& force_N, double speed_m_s,
-                             double threshold_W, double dt_s, const MetricSample<S>* previous);
+                             const RealOf<S>& threshold_W, double dt_s,
+                             const MetricSample<S>* previous);
 
 // The summary, accumulated sample by sample (streaming: O(1) memory per cycle).
 template <class S>
 class SummaryAccumulator {
  public:
-  void add(const MetricSample<S>& m, unsigned emla_flags, double speed_m_s);
+  void add(const MetricSample<S>& m, const FlagsOf<S>& emla_flags, double speed_m_s);
   MetricSummary<S> summary() const;
 
  private:
   MetricSummary<S> s_;
   S sum_f2_ = S(0), weighted_ = S(0), weight_ = S(0);
-  std::size_t samples_ = 0, outside_ = 0;
+  std::size_t samples_ = 0;
+  IntsOf<S> outside_ = 0;
 };
+
+// Lane l of a summary of the payload lanes.
+MetricSummary<Dual> lane(const MetricSummary<LaneDual>& s, int l);
 
 template <class S>
 std::vector<MetricSample<S>> metricSeries(const std::vector<emla::EmlaSample<S>>& emla,
@@ -74,3 +85,5 @@ MetricSummary<S> summarize(const std::vector<MetricSample<S>>& series,
                            const std::vector<double>& speed_m_s);
 
 }  // namespace hdmm::study
+
+#include "hdmm/study/metrics.hxx"
