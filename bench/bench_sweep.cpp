@@ -46,24 +46,32 @@ void BM_AffineLoads(benchmark::State& state) {
 }
 BENCHMARK(BM_AffineLoads)->Unit(benchmark::kMillisecond);
 
-// One EMLA sample (mechanical and electrical side) in double and with the exact derivative.
+// One EMLA sample (mechanical and electrical side) in double and with the exact derivative,
+// and kLanes samples at once in the payload lanes (items: payload-samples). The per-EMLA
+// constants are derived once, as the streams do.
 template <class S>
 void BM_EmlaSample(benchmark::State& state) {
   const Study& s = study();
   const hdmm::emla::EmlaParams& p = s.in.emlas[0];
   const hdmm::study::AffineLoads& L = s.loads;
-  const S m = hdmm::study::seededPayload<S>(200.0);
+  S m = hdmm::study::seededPayload<S>(200.0);
+  if constexpr (std::is_same_v<S, hdmm::LaneDual>)
+    for (int l = 0; l < hdmm::kLanes; ++l) m.value().set(l, 200.0 - 25.0 * l);
+  const hdmm::emla::DrivetrainConstants constants(p);
+  hdmm::emla::EmlaSample<S> e;
   std::size_t k = 0;
   for (auto _ : state) {
     const std::size_t i = k++ % L.samples();
     const hdmm::emla::LoadPoint<S> load = hdmm::study::loadPoint(L, 0, i, m);
-    hdmm::emla::EmlaSample<S> e = hdmm::emla::mechanicalSide(p, load);
-    hdmm::emla::electricalSide(p, s.in.sweep.emla, S(1.0), S(-1.0), e);
+    hdmm::emla::mechanicalSide(p, constants, load, e);
+    hdmm::emla::electricalSide(p, constants, s.in.sweep.emla, S(1.0), S(-1.0), e);
     benchmark::DoNotOptimize(e);
   }
+  state.SetItemsProcessed(state.iterations() * (hdmm::kIsLanes<S> ? hdmm::kLanes : 1));
 }
 BENCHMARK(BM_EmlaSample<double>);
 BENCHMARK(BM_EmlaSample<hdmm::Dual>);
+BENCHMARK(BM_EmlaSample<hdmm::LaneDual>);
 
 // One whole trajectory at 200 kg: every sample of the three EMLAs and their metrics, with
 // exact sensitivities (dual numbers), streamed (no time series kept).

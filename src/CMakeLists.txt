@@ -12,6 +12,8 @@ add_library(hdmm
   trajectory/csv_waypoints.cpp
   trajectory/time_scaling.cpp
   emla/params.cpp
+  emla/stages.cpp
+  emla/inverter.cpp
   emla/pmsm.cpp
   emla/drivetrain.cpp
   emla/efficiency_map.cpp

@@ -3,16 +3,22 @@
 namespace hdmm::emla {
 
 DrivetrainConstants::DrivetrainConstants(const EmlaParams& p)
-    : compliance_m_N(1.0 / p.seriesStiffness_N_m()), voltage_limit_V(p.voltageLimit_V()) {}
+    : compliance_m_N(1.0 / p.seriesStiffness_N_m()),
+      voltage_limit_V(p.voltageLimit_V()),
+      screw(p.screw),
+      gearbox(p.gearbox),
+      planetary(p.planetary),
+      inverter(p.inverter, p.dc_bus_voltage_V) {}
 
 template void mechanicalSide(const EmlaParams&, const DrivetrainConstants&,
                              const LoadPoint<double>&, EmlaSample<double>&);
 template void mechanicalSide(const EmlaParams&, const DrivetrainConstants&, const LoadPoint<Dual>&,
                              EmlaSample<Dual>&);
-template void electricalSide(const EmlaParams&, const EvaluationOptions&, const double&,
-                             const double&, EmlaSample<double>&);
-template void electricalSide(const EmlaParams&, const EvaluationOptions&, const Dual&, const Dual&,
-                             EmlaSample<Dual>&);
+template void electricalSide(const EmlaParams&, const DrivetrainConstants&,
+                             const EvaluationOptions&, const double&, const double&,
+                             EmlaSample<double>&);
+template void electricalSide(const EmlaParams&, const DrivetrainConstants&,
+                             const EvaluationOptions&, const Dual&, const Dual&, EmlaSample<Dual>&);
 template EmlaSample<double> steadyState(const EmlaParams&, const double&, const double&,
                                         const EvaluationOptions&);
 template EmlaSample<Dual> steadyState(const EmlaParams&, const Dual&, const Dual&,

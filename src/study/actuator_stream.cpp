@@ -15,7 +15,8 @@ ActuatorStream<S>::ActuatorStream(const emla::EmlaParams& p, const AffineLoads& 
       actuator_(a),
       payload_(m),
       options_(eo),
-      n_(L.samples()) {
+      n_(L.samples()),
+      inv_dt_(1.0 / L.dt_s) {
   // The efficiency threshold depends on the cycle's peak |P_load|: a cheap pass ahead.
   using std::abs;
   using std::max;
@@ -34,7 +35,7 @@ void ActuatorStream<S>::mechanical(std::size_t k, emla::EmlaSample<S>& out) cons
 template <class S>
 bool ActuatorStream<S>::next() {
   if (k_ >= n_) return false;
-  const double dt = loads_->dt_s;
+  const double dt = loads_->dt_s, inv_dt = inv_dt_;
   emla::EmlaSample<S>& here = window_[k_ & 1];
   emla::EmlaSample<S>& ahead = window_[(k_ + 1) & 1];
   if (k_ == 0) {
@@ -47,17 +48,17 @@ bool ActuatorStream<S>::next() {
   S did(0), diq(0);
   if (n_ > 1) {
     if (k_ == 0) {
-      did = emla::oneSidedRate(here.i_d_A, ahead.i_d_A, dt);
-      diq = emla::oneSidedRate(here.i_q_A, ahead.i_q_A, dt);
+      did = emla::oneSidedRate(here.i_d_A, ahead.i_d_A, inv_dt);
+      diq = emla::oneSidedRate(here.i_q_A, ahead.i_q_A, inv_dt);
     } else if (k_ + 1 == n_) {
-      did = emla::oneSidedRate(before_id_, here.i_d_A, dt);
-      diq = emla::oneSidedRate(before_iq_, here.i_q_A, dt);
+      did = emla::oneSidedRate(before_id_, here.i_d_A, inv_dt);
+      diq = emla::oneSidedRate(before_iq_, here.i_q_A, inv_dt);
     } else {
-      did = emla::centralRate(before_id_, ahead.i_d_A, dt);
-      diq = emla::centralRate(before_iq_, ahead.i_q_A, dt);
+      did = emla::centralRate(before_id_, ahead.i_d_A, inv_dt);
+      diq = emla::centralRate(before_iq_, ahead.i_q_A, inv_dt);
     }
   }
-  emla::electricalSide(*params_, options_, did, diq, here);
+  emla::electricalSide(*params_, constants_, options_, did, diq, here);
   const AffineLoads& L = *loads_;
   const S force = L.f0_N[actuator_][k_] + payload_ * L.f1_N_kg[actuator_][k_];
   const double speed = L.speed_m_s[actuator_][k_];

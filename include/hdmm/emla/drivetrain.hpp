@@ -64,6 +64,8 @@ struct DrivetrainConstants {
   explicit DrivetrainConstants(const EmlaParams& p);
   double compliance_m_N;   // 1 / c_eq
   double voltage_limit_V;  // V_dc / sqrt(3)
+  TransmissionFactors screw, gearbox, planetary;
+  InverterCoefficients inverter;
 };
 
 // Mechanical chain and current references of one sample (no di/dt yet), written into s in
@@ -84,8 +86,13 @@ EmlaSample<S> mechanicalSide(const EmlaParams& p, const LoadPoint<S>& load) {
 }
 // Voltages, electrical powers and losses, given the current derivatives.
 template <class S>
+void electricalSide(const EmlaParams& p, const DrivetrainConstants& constants,
+                    const EvaluationOptions& o, const S& did_dt, const S& diq_dt, EmlaSample<S>& s);
+template <class S>
 void electricalSide(const EmlaParams& p, const EvaluationOptions& o, const S& did_dt,
-                    const S& diq_dt, EmlaSample<S>& s);
+                    const S& diq_dt, EmlaSample<S>& s) {
+  electricalSide(p, DrivetrainConstants(p), o, did_dt, diq_dt, s);
+}
 
 // Steady state (a = 0, fdot = 0, di/dt = 0): the operating point of the efficiency map.
 template <class S>
@@ -93,23 +100,25 @@ EmlaSample<S> steadyState(const EmlaParams& p, const S& force_N, const S& speed_
                           const EvaluationOptions& o = {});
 
 // Derivative of a series sampled at a uniform step dt: central differences inside, one-sided
-// at the ends. The streaming evaluators use the same two formulas sample by sample.
+// at the ends. The streaming evaluators use the same two formulas sample by sample; they take
+// the reciprocal 1/dt, derived once.
 template <class S>
-S centralRate(const S& before, const S& after, double dt) {
-  return (after - before) * (0.5 / dt);
+S centralRate(const S& before, const S& after, double inv_dt_1_s) {
+  return (after - before) * (0.5 * inv_dt_1_s);
 }
 template <class S>
-S oneSidedRate(const S& first, const S& second, double dt) {
-  return (second - first) * (1.0 / dt);
+S oneSidedRate(const S& first, const S& second, double inv_dt_1_s) {
+  return (second - first) * inv_dt_1_s;
 }
 template <class S>
 std::vector<S> sampledRate(const std::vector<S>& x, double dt) {
   const std::size_t n = x.size();
+  const double inv_dt = 1.0 / dt;
   std::vector<S> d(n, S(0));
   if (n < 2) return d;
-  for (std::size_t k = 1; k + 1 < n; ++k) d[k] = centralRate(x[k - 1], x[k + 1], dt);
-  d[0] = oneSidedRate(x[0], x[1], dt);
-  d[n - 1] = oneSidedRate(x[n - 2], x[n - 1], dt);
+  for (std::size_t k = 1; k + 1 < n; ++k) d[k] = centralRate(x[k - 1], x[k + 1], inv_dt);
+  d[0] = oneSidedRate(x[0], x[1], inv_dt);
+  d[n - 1] = oneSidedRate(x[n - 2], x[n - 1], inv_dt);
   return d;
 }
 

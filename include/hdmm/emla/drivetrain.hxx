@@ -33,9 +33,9 @@ void mechanicalSide(const EmlaParams& p, const DrivetrainConstants& k, const Loa
   s.load_power_W = load.force_N * load.speed_m_s;
   s.elastic_rate_W = load.force_N * load.force_rate_N_s * c;
   s.nut_speed_m_s = nut.speed;
-  const StageFlow<S> screw = screwStage(p.screw, nut);
-  const StageFlow<S> gearbox = gearStage(p.gearbox, screw.in);
-  const StageFlow<S> planetary = gearStage(p.planetary, gearbox.in);
+  const StageFlow<S> screw = screwStage(p.screw, k.screw, nut);
+  const StageFlow<S> gearbox = gearStage(p.gearbox, k.gearbox, screw.in);
+  const StageFlow<S> planetary = gearStage(p.planetary, k.planetary, gearbox.in);
   const MotorParams& m = p.motor;
   const S w = planetary.in.speed, wdot = planetary.in.accel;
   s.motor_speed_rad_s = w;
@@ -66,8 +66,8 @@ void mechanicalSide(const EmlaParams& p, const DrivetrainConstants& k, const Loa
 }
 
 template <class S>
-void electricalSide(const EmlaParams& p, const EvaluationOptions& o, const S& did, const S& diq,
-                    EmlaSample<S>& s) {
+void electricalSide(const EmlaParams& p, const DrivetrainConstants& k, const EvaluationOptions& o,
+                    const S& did, const S& diq, EmlaSample<S>& s) {
   const MotorParams& m = p.motor;
   const S we = s.motor_speed_rad_s * double(m.pole_pairs);
   S vd, vq;
@@ -85,7 +85,7 @@ void electricalSide(const EmlaParams& p, const EvaluationOptions& o, const S& di
   s.line_current_rms_A = s.current_A * std::sqrt(0.5);
   const S va = s.voltage_V * s.current_A;
   s.power_factor = select(value(va) > 0.0, S(s.terminal_power_W / (1.5 * va)), S(1));
-  const InverterLoss<S> inv = inverterLoss(p.inverter, p.dc_bus_voltage_V, s.current_A);
+  const InverterLoss<S> inv = inverterLoss(k.inverter, s.current_A);
   s.inverter_conduction_loss_W = inv.conduction;
   s.inverter_switching_loss_W = inv.switching;
   s.dc_power_W = s.terminal_power_W + inv.total();

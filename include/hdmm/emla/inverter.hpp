@@ -15,9 +15,23 @@ struct InverterLoss {
   S total() const { return conduction + switching; }
 };
 
+// The loss coefficients, derived once: conduction a |i| + b |i|^2, switching c |i|.
+struct InverterCoefficients {
+  InverterCoefficients(const InverterParams& p, double dc_bus_V);
+  double conduction_W_A, conduction_W_A2, switching_W_A;
+};
+
 template <class S>
-InverterLoss<S> inverterLoss(const InverterParams& p, double dc_bus_V, const S& current_peak_A);
+InverterLoss<S> inverterLoss(const InverterCoefficients& c, const S& current_peak_A) {
+  InverterLoss<S> l;
+  l.conduction =
+      c.conduction_W_A * current_peak_A + c.conduction_W_A2 * current_peak_A * current_peak_A;
+  l.switching = c.switching_W_A * current_peak_A;
+  return l;
+}
+template <class S>
+InverterLoss<S> inverterLoss(const InverterParams& p, double dc_bus_V, const S& current_peak_A) {
+  return inverterLoss(InverterCoefficients(p, dc_bus_V), current_peak_A);
+}
 
 }  // namespace hdmm::emla
-
-#include "hdmm/emla/inverter.hxx"

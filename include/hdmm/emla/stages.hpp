@@ -28,14 +28,32 @@ struct StageFlow {
   S loss() const { return transmission_loss + viscous_loss; }
 };
 
+// The torque factors of an ideal ratio N with its efficiencies, derived once (no division per
+// sample): tau_in = tau_out x forward (motoring), x back (back-driven), x held (holding).
+struct TransmissionFactors {
+  TransmissionFactors(double ratio, double efficiency_forward, double efficiency_backward);
+  explicit TransmissionFactors(const GearParams& g);
+  explicit TransmissionFactors(const ScrewParams& s);  // ratio alpha = 2 pi / lead
+  double ratio, forward, back, held;
+  bool self_locking;  // eta_b <= 0: the load cannot back-drive the stage
+};
+
 // Rotary gear stage: out is the slower shaft.
 template <class S>
-StageFlow<S> gearStage(const GearParams& p, const Shaft<S>& out);
+StageFlow<S> gearStage(const GearParams& p, const TransmissionFactors& t, const Shaft<S>& out);
+template <class S>
+StageFlow<S> gearStage(const GearParams& p, const Shaft<S>& out) {
+  return gearStage(p, TransmissionFactors(p), out);
+}
 
 // Screw: out is the nut's linear motion (m/s) and force (N) towards the load, in is the
 // screw shaft. The translating mass and linear viscous friction act on the nut.
 template <class S>
-StageFlow<S> screwStage(const ScrewParams& p, const Shaft<S>& out);
+StageFlow<S> screwStage(const ScrewParams& p, const TransmissionFactors& t, const Shaft<S>& out);
+template <class S>
+StageFlow<S> screwStage(const ScrewParams& p, const Shaft<S>& out) {
+  return screwStage(p, TransmissionFactors(p), out);
+}
 
 }  // namespace hdmm::emla
 

@@ -8,33 +8,29 @@
 namespace hdmm::emla {
 namespace detail {
 
-// Torque at the input of an ideal ratio N that transmits tau_out at omega_out, with the
+// Torque at the input of an ideal ratio that transmits tau_out at omega_out, with the
 // direction-dependent efficiency. Holding (no motion) takes the smaller, back-driving torque.
 // Branch-free (every case, then select), so that it runs on payload lanes too.
 template <class S>
-S transmittedTorque(double N, double eta_f, double eta_b, const S& tau_out, const S& omega_out,
+S transmittedTorque(const TransmissionFactors& t, const S& tau_out, const S& omega_out,
                     MaskOf<S>& backdriven, MaskOf<S>& self_locked) {
   const RealOf<S> p = value(tau_out) * value(omega_out);
   const MaskOf<S> holding = p == 0.0;
   backdriven = p < 0.0 || (holding && value(tau_out) != 0.0);
   self_locked = MaskOf<S>{};
-  if (eta_b <= 0) self_locked = p < 0.0;
-  // Constant factors first: no division per sample.
-  const S forward = tau_out * (1.0 / (N * eta_f));
-  const S held = tau_out * ((eta_b > 0 ? eta_b : 0.0) / N);
-  const S back = tau_out * (eta_b / N);
+  if (t.self_locking) self_locked = p < 0.0;
+  const S forward = tau_out * t.forward, held = tau_out * t.held, back = tau_out * t.back;
   return select(backdriven, select(holding, held, back), forward);
 }
 
 }  // namespace detail
 
 template <class S>
-StageFlow<S> gearStage(const GearParams& g, const Shaft<S>& out) {
+StageFlow<S> gearStage(const GearParams& g, const TransmissionFactors& t, const Shaft<S>& out) {
   StageFlow<S> f;
   f.in.speed = out.speed * g.ratio;
   f.in.accel = out.accel * g.ratio;
-  const S tau_tr = detail::transmittedTorque(g.ratio, g.efficiency_forward, g.efficiency_backward,
-                                             out.torque, out.speed, f.backdriven, f.self_locked);
+  const S tau_tr = detail::transmittedTorque(t, out.torque, out.speed, f.backdriven, f.self_locked);
   f.in.torque = tau_tr + g.inertia_kg_m2 * f.in.accel + g.viscous_N_m_s_rad * f.in.speed;
   f.power_out = out.torque * out.speed;
   f.power_in = f.in.torque * f.in.speed;
@@ -45,15 +41,14 @@ StageFlow<S> gearStage(const GearParams& g, const Shaft<S>& out) {
 }
 
 template <class S>
-StageFlow<S> screwStage(const ScrewParams& s, const Shaft<S>& out) {
+StageFlow<S> screwStage(const ScrewParams& s, const TransmissionFactors& t, const Shaft<S>& out) {
   StageFlow<S> f;
-  const double alpha = 2 * std::numbers::pi / s.lead_m;
+  const double alpha = t.ratio;
   // Nut force: the load's plus the nut's own inertia and linear viscous friction.
   const S nut_force = out.torque + s.translating_mass_kg * out.accel + s.viscous_N_s_m * out.speed;
   f.in.speed = out.speed * alpha;
   f.in.accel = out.accel * alpha;
-  const S tau_tr = detail::transmittedTorque(alpha, s.efficiency_forward, s.efficiency_backward,
-                                             nut_force, out.speed, f.backdriven, f.self_locked);
+  const S tau_tr = detail::transmittedTorque(t, nut_force, out.speed, f.backdriven, f.self_locked);
   f.in.torque = tau_tr + s.inertia_kg_m2 * f.in.accel;
   f.power_out = out.torque * out.speed;
   f.power_in = f.in.torque * f.in.speed;

@@ -24,17 +24,30 @@ namespace lanes_detail {
 using Vec = double __attribute__((vector_size(kLanes * sizeof(double))));
 using Bits = std::int64_t __attribute__((vector_size(kLanes * sizeof(double))));
 // Stored aligned no more than Eigen aligns its fixed-size storage (Eigen rejects a scalar that
-// needs more): 64 bytes with AVX-512, 16 otherwise. Arithmetic loads into vector registers.
+// needs more): the vector itself where Eigen aligns to its size (AVX-512), else an array that
+// arithmetic loads into vector registers.
 inline constexpr int kAlign = EIGEN_MAX_STATIC_ALIGN_BYTES >= 16 ? EIGEN_MAX_STATIC_ALIGN_BYTES : 8;
 template <class V>
-struct alignas(kAlign) Stored {
-  std::remove_reference_t<decltype(V{}[0])> d[kLanes];
+using Element = std::remove_cv_t<std::remove_reference_t<decltype(V{}[0])>>;
+template <class V, bool kWhole = (kAlign >= sizeof(V))>
+struct Stored {
+  V v;
+  V get() const { return v; }
+  void put(const V& x) { v = x; }
+  Element<V> at(int i) const { return v[i]; }
+  void setAt(int i, Element<V> x) { v[i] = x; }
+};
+template <class V>
+struct alignas(kAlign) Stored<V, false> {
+  Element<V> d[kLanes];
   V get() const {
     V r;
     __builtin_memcpy(&r, d, sizeof r);
     return r;
   }
   void put(const V& x) { __builtin_memcpy(d, &x, sizeof x); }
+  Element<V> at(int i) const { return d[i]; }
+  void setAt(int i, Element<V> x) { d[i] = x; }
 };
 }  // namespace lanes_detail
 
@@ -46,7 +59,7 @@ struct LaneInts {
   LaneInts(std::int64_t x) { s.put(x - Bits{}); }  // NOLINT: broadcast
   explicit LaneInts(const Bits& x) { s.put(x); }
   Bits vec() const { return s.get(); }
-  std::int64_t operator[](int i) const { return s.d[i]; }
+  std::int64_t operator[](int i) const { return s.at(i); }
 };
 
 // All bits set in a lane where the condition holds (a vector comparison's result).
@@ -56,8 +69,8 @@ struct LaneMask {
   LaneMask() = default;
   explicit LaneMask(const Bits& x) { s.put(x); }
   Bits vec() const { return s.get(); }
-  bool operator[](int i) const { return s.d[i] != 0; }
-  void set(int i, bool x) { s.d[i] = x ? -1 : 0; }
+  bool operator[](int i) const { return s.at(i) != 0; }
+  void set(int i, bool x) { s.setAt(i, x ? -1 : 0); }
 };
 inline LaneMask operator&&(const LaneMask& a, const LaneMask& b) {
   return LaneMask(a.vec() & b.vec());
@@ -80,8 +93,8 @@ struct Lanes {
   Lanes(double x) { s.put(x - Vec{}); }  // NOLINT: broadcast, as for a scalar
   explicit Lanes(const Vec& x) { s.put(x); }
   Vec vec() const { return s.get(); }
-  double operator[](int i) const { return s.d[i]; }
-  void set(int i, double x) { s.d[i] = x; }
+  double operator[](int i) const { return s.at(i); }
+  void set(int i, double x) { s.setAt(i, x); }
   Lanes& operator+=(const Lanes& o) {
     s.put(vec() + o.vec());
     return *this;

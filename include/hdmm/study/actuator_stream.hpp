@@ -40,6 +40,7 @@ class ActuatorStream {
   emla::EvaluationOptions options_;
   RealOf<S> threshold_W_ = 0.0;
   std::size_t n_ = 0, k_ = 0;
+  double inv_dt_;
   // Samples k and k + 1 (the mechanical side only, for k + 1), alternating in place.
   std::array<emla::EmlaSample<S>, 2> window_;
   S before_id_ = S(0), before_iq_ = S(0);  // currents of sample k - 1

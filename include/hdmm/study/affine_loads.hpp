@@ -31,7 +31,7 @@ S seededPayload(double payload_kg) {
   if constexpr (std::is_same_v<S, double>)
     return payload_kg;
   else
-    return S(payload_kg, typename S::DerType(1.0));
+    return S(payload_kg, typename S::DerType(typename S::Scalar(1.0)));
 }
 
 // The load point of actuator a at sample k and payload m.
