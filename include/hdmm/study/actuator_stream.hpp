@@ -10,6 +10,19 @@
 #include "hdmm/study/affine_loads.hpp"
 #include "hdmm/study/metrics.hpp"
 
+// Flattening under the sanitizers' instrumentation takes the compiler tens of minutes; the
+// sanitizer builds check correctness, not speed.
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_UNDEFINED__)
+#define HDMM_FLATTEN
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer) || __has_feature(undefined_behavior_sanitizer)
+#define HDMM_FLATTEN
+#endif
+#endif
+#ifndef HDMM_FLATTEN
+#define HDMM_FLATTEN [[gnu::flatten]]
+#endif
+
 namespace hdmm::study {
 
 template <class S>
@@ -21,7 +34,7 @@ class ActuatorStream {
 
   // Evaluates the next sample; false once every sample has been evaluated. Flattened: the
   // whole chain is inlined into it, so that the lanes stay in registers between the stages.
-  [[gnu::flatten]] bool next();
+  HDMM_FLATTEN bool next();
 
   std::size_t sample() const { return k_ - 1; }  // the sample just evaluated
   std::size_t samples() const { return n_; }
