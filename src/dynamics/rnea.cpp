@@ -3,41 +3,82 @@
 #include "hdmm/model/joint_transform.hpp"
 #include "hdmm/model/loop_closure.hpp"
 #include "hdmm/spatial/twist.hpp"
+#include "hdmm/spatial/vec3.hpp"
 
 namespace hdmm {
 namespace {
 
 // f = I a + v ×* (I v) for I = (m, h, I_O) (spatial/inertia.hpp), on 3-vector halves:
 //   I [v; w] = [m v - h × w;  I_O w + h × v],   [v; w] ×* [f; n] = [w × f;  w × n + v × f].
+// The inertia stays in double for any S (a Dual times a double costs half a Dual product).
 template <class S>
-void bodyWrench(const SpatialInertia<S>& I, const Vector3<S>& a, const Vector3<S>& al,
-                const Vector3<S>& v, const Vector3<S>& w, Vector6<S>& out) {
-  const Vector3<S> pv = I.mass * v - I.h.cross(w), Lv = I.I_O * w + I.h.cross(v);
-  out.template head<3>() = I.mass * a - I.h.cross(al) + w.cross(pv);
-  out.template tail<3>() = I.I_O * al + I.h.cross(a) + w.cross(Lv) + v.cross(pv);
+HDMM_ALWAYS_INLINE void bodyWrench(const SpatialInertia<double>& I, const Vector3<S>& a,
+                                   const Vector3<S>& al, const Vector3<S>& v, const Vector3<S>& w,
+                                   Vector6<S>& out) {
+  const Vector3<double>& h = I.h;
+  const Vector3<S> hw = v3::cross<S>(h, w), hv = v3::cross<S>(h, v), hal = v3::cross<S>(h, al),
+                   ha = v3::cross<S>(h, a), Iw = v3::rotate<S>(I.I_O, w),
+                   Ial = v3::rotate<S>(I.I_O, al);
+  Vector3<S> pv, Lv, f;
+  for (int r = 0; r < 3; ++r) {
+    pv[r] = I.mass * v[r] - hw[r];
+    Lv[r] = Iw[r] + hv[r];
+  }
+  const Vector3<S> wpv = v3::cross<S>(w, pv), wLv = v3::cross<S>(w, Lv), vpv = v3::cross<S>(v, pv);
+  for (int r = 0; r < 3; ++r) {
+    out[r] = I.mass * a[r] - hal[r] + wpv[r];
+    out[r + 3] = Ial[r] + ha[r] + wLv[r] + vpv[r];
+  }
 }
 
+// Wrench of a unit point mass at c moving with the body, f = I a + v ×* I v for
+// I = pointMass(1, c): f = a_c, n = c × a_c, with a_c = a + al × c + w × (v + w × c) the
+// classical acceleration of the point. The payload's wrench is m times it (linear in m).
 template <class S>
-void bodyWrench(const SpatialInertia<S>& I, const Vector6<S>& A, const Vector6<S>& V,
-                Vector6<S>& out) {
-  bodyWrench<S>(I, A.template head<3>(), A.template tail<3>(), V.template head<3>(),
-                V.template tail<3>(), out);
+HDMM_ALWAYS_INLINE void unitPointWrench(const Vector3<double>& c, const Vector3<S>& a,
+                                        const Vector3<S>& al, const Vector3<S>& v,
+                                        const Vector3<S>& w, Vector6<S>& out) {
+  const Vector3<S> wc = v3::cross<S>(w, c), alc = v3::cross<S>(al, c);
+  Vector3<S> vc;
+  for (int r = 0; r < 3; ++r) vc[r] = v[r] + wc[r];
+  const Vector3<S> wvc = v3::cross<S>(w, vc);
+  Vector3<S> ac;
+  for (int r = 0; r < 3; ++r) ac[r] = a[r] + alc[r] + wvc[r];
+  const Vector3<S> n = v3::cross<S>(c, ac);
+  for (int r = 0; r < 3; ++r) out[r] = ac[r], out[r + 3] = n[r];
+}
+
+// The payload's centre in the TCP body's frame.
+Vector3<double> payloadCentre(const Model& model) {
+  return model.tcp().placement.act(model.payload_offset_m);
 }
 
 // v_i, a_i - g and f_i of body i from its parent's, K = unitScrewIndex of its joint; on
 // 3-vector locals, stored once (mixing 3-wide scalar and 2-wide packet access of the same
-// 6-vectors stalls store forwarding).
-template <int K, class S>
-void forwardBody(const Model& model, Data<S>& data, int i, const S& payload_kg) {
+// 6-vectors stalls store forwarding). kTrig: cos_y, sin_y are the loop closure's.
+template <int K, bool kTrig, class S>
+HDMM_ALWAYS_INLINE void forwardBody(const Model& model, Data<S>& data, int i, const S& payload_kg) {
   const Joint& j = model.joints[i];
-  const SE3<S>& X = data.liMi[i] = jointTransform<K>(j, data.y[i]);
+  const SE3<S>& X = data.liMi[i] =
+      kTrig ? jointTransform<K>(j, data.y[i], &data.cos_y[i], &data.sin_y[i])
+            : jointTransform<K>(j, data.y[i]);
   const Matrix3<S>& R = X.R;
-  const Vector6<S>& Vp = data.v[j.parent];
-  const Vector6<S>& Ap = data.a_g[j.parent];
-  Vector3<S> w = R.transpose() * Vp.template tail<3>();
-  Vector3<S> v = R.transpose() * (Vp.template head<3>() - X.p.cross(Vp.template tail<3>()));
-  Vector3<S> al = R.transpose() * Ap.template tail<3>();
-  Vector3<S> a = R.transpose() * (Ap.template head<3>() - X.p.cross(Ap.template tail<3>()));
+  Vector3<S> w, v, al, a;
+  if (j.parent == 0) {  // the base is at rest, its acceleration -g: three products of zero
+    w.setZero(), v.setZero(), al.setZero();
+    const Vector3<double> g = -model.gravity_W;
+    a = v3::rotateT<S>(R, g);
+  } else {
+    const S* Vp = data.v[j.parent].data();
+    const S* Ap = data.a_g[j.parent].data();
+    const Vector3<S> pw = v3::cross<S>(X.p, Vp + 3), pal = v3::cross<S>(X.p, Ap + 3);
+    Vector3<S> vo, ao;
+    for (int r = 0; r < 3; ++r) vo[r] = Vp[r] - pw[r], ao[r] = Ap[r] - pal[r];
+    w = v3::rotateT<S>(R, Vp + 3);
+    v = v3::rotateT<S>(R, vo);
+    al = v3::rotateT<S>(R, Ap + 3);
+    a = v3::rotateT<S>(R, ao);
+  }
   const S& yd = data.yd[i];
   const S& ydd = data.ydd[i];
   if constexpr (K >= 3) {  // revolute about e_c: w += yd e_c, a += v × yd e_c, al += w × yd e_c
@@ -68,29 +109,28 @@ void forwardBody(const Model& model, Data<S>& data, int i, const S& payload_kg) 
     data.v[i][r] = v[r], data.v[i][r + 3] = w[r];
     data.a_g[i][r] = a[r], data.a_g[i][r + 3] = al[r];
   }
+  bodyWrench(model.inertias[i], a, al, v, w, data.f[i]);
   if (i == model.tcp().body) {
-    bodyWrench(model.inertias[i].cast<S>() + payloadInertia(model, payload_kg), a, al, v, w,
-               data.f[i]);
-  } else if constexpr (std::is_same_v<S, double>) {
-    bodyWrench(model.inertias[i], a, al, v, w, data.f[i]);
-  } else {
-    bodyWrench(model.inertias[i].cast<S>(), a, al, v, w, data.f[i]);
+    Vector6<S> unit;
+    unitPointWrench(payloadCentre(model), a, al, v, w, unit);
+    for (int r = 0; r < 6; ++r) data.f[i][r] += payload_kg * unit[r];
   }
 }
 
 // Both passes in local frames, from data.y, yd, ydd: no world poses. Body 0 is the world, so
 // gravity enters as its acceleration a_0 = [-g; 0] and reaches body i through the X_{parent,i}.
-template <class S>
+template <bool kTrig, class S>
 void rneaPasses(const Model& model, Data<S>& data, const S& payload_kg) {
   data.v[0].setZero();
   data.a_g[0].setZero();
   for (int r = 0; r < 3; ++r) data.a_g[0][r] = S(-model.gravity_W[r]);
   for (int i = 1; i < model.nbodies(); ++i)
-    withScrewKind(unitScrewIndex(model.joints[i].screw),
-                  [&](auto K) { forwardBody<K()>(model, data, i, payload_kg); });
+    withScrewKind(data.screw_kind[i],
+                  [&](auto K) { forwardBody<K(), kTrig>(model, data, i, payload_kg); });
   for (int i = model.nbodies() - 1; i > 0; --i) {
     const Joint& j = model.joints[i];
-    data.tau[i] = jointForce(j.screw, data.f[i]);
+    const int k = data.screw_kind[i];
+    data.tau[i] = k >= 0 ? data.f[i][k] : jointForce<-1>(j.screw, data.f[i]);
     if (j.parent > 0) data.f[j.parent] += data.liMi[i].actForce(data.f[i]);
   }
 }
@@ -112,17 +152,21 @@ void rneaPayloadDual(const Model& model, Data<Dual>& data, const VectorA<Dual>& 
   for (int a = 0; a < n; ++a)
     qv[a] = q[a].value(), qdv[a] = qd[a].value(), qddv[a] = qdd[a].value();
   closeLoops(model, p, qv, qdv, qddv);
-  rneaPasses(model, p, payload_kg.value());
+  rneaPasses<true>(model, p, payload_kg.value());
 
   const int tcp_body = model.tcp().body;
-  const Eigen::Matrix<double, 1, 1> dm = payload_kg.derivatives();
+  const Vector6<double>& A = p.a_g[tcp_body];
+  const Vector6<double>& V = p.v[tcp_body];
   Vector6<double> df;
-  bodyWrench(payloadInertia(model, dm[0]), p.a_g[tcp_body], p.v[tcp_body], df);
+  const Vector3<double> a = A.head<3>(), al = A.tail<3>(), v = V.head<3>(), w = V.tail<3>();
+  unitPointWrench<double>(payloadCentre(model), a, al, v, w, df);
+  df *= payload_kg.derivatives()[0];
   for (int i = 1; i < model.nbodies(); ++i)
     data.tau[i] = Dual(p.tau[i], Eigen::Matrix<double, 1, 1>::Zero());
   for (int i = tcp_body; i > 0; i = model.joints[i].parent) {
     const Joint& j = model.joints[i];
-    data.tau[i].derivatives()[0] = jointForce(j.screw, df);
+    const int k = p.screw_kind[i];
+    data.tau[i].derivatives()[0] = k >= 0 ? df[k] : jointForce<-1>(j.screw, df);
     df = p.liMi[i].actForce(df);
   }
   const Eigen::Matrix<double, 1, 1> zero = Eigen::Matrix<double, 1, 1>::Zero();
@@ -141,9 +185,7 @@ void rneaPayloadDual(const Model& model, Data<Dual>& data, const VectorA<Dual>& 
 
 template <class S>
 SpatialInertia<S> payloadInertia(const Model& model, const S& payload_kg) {
-  const Frame& tcp = model.tcp();
-  const Vector3<double> c = tcp.placement.act(model.payload_offset_m);
-  return SpatialInertia<S>::pointMass(payload_kg, c.cast<S>());
+  return SpatialInertia<S>::pointMass(payload_kg, payloadCentre(model).cast<S>());
 }
 
 template <class S>
@@ -157,13 +199,13 @@ void rnea(const Model& model, Data<S>& data, const VectorA<S>& q, const VectorA<
     }
   }
   closeLoops(model, data, q, qd, qdd);
-  treeRnea(model, data, payload_kg);
+  rneaPasses<true>(model, data, payload_kg);
   projectToActuators(model, data);
 }
 
 template <class S>
 void treeRnea(const Model& model, Data<S>& data, const S& payload_kg) {
-  rneaPasses(model, data, payload_kg);
+  rneaPasses<false>(model, data, payload_kg);
 }
 
 template <class S>

@@ -297,6 +297,8 @@ class Builder {
     const double delta = std::remainder(mid + beta_b, 2 * kPi);
     t.sigma = delta >= 0 ? 1.0 : -1.0;
     t.theta_base_rad = mid - delta;
+    t.cos_theta_base = std::cos(t.theta_base_rad);
+    t.sin_theta_base = std::sin(t.theta_base_rad);
     double l_min = 1e300, l_max = 0;  // pin-to-pin lengths over the joint limits
     for (double theta : {joint.lower, joint.upper}) {
       const double psi = t.sigma * (theta - t.theta_base_rad);

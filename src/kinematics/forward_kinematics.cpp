@@ -7,17 +7,37 @@
 namespace hdmm {
 namespace {
 
-template <class S>
+// kTrig: after closeLoops, whose cos_y and sin_y spare the revolutes their sin and cos.
+template <bool kTrig, class S>
 void placeBody(const Model& model, Data<S>& data, int i) {
   const Joint& j = model.joints[i];
-  const SE3<S> X = jointTransform<S>(j, data.y[i]);
+  const SE3<S> X =
+      kTrig ? jointTransform<S>(j, data.screw_kind[i], data.y[i], &data.cos_y[i], &data.sin_y[i])
+            : jointTransform<S>(j, data.screw_kind[i], data.y[i]);
   data.liMi[i] = X;
   data.oMi[i] = data.oMi[j.parent] * X;
 }
 
-template <class S>
+template <bool kTrig, class S>
 void placeBodies(const Model& model, Data<S>& data) {
-  for (int i = 1; i < model.nbodies(); ++i) placeBody(model, data, i);
+  for (int i = 1; i < model.nbodies(); ++i) placeBody<kTrig>(model, data, i);
+}
+
+template <bool kTrig, class S>
+void treeKinematicsImpl(const Model& model, Data<S>& data) {
+  placeBodies<kTrig>(model, data);
+  data.v[0].setZero();
+  data.a[0].setZero();
+  for (int i = 1; i < model.nbodies(); ++i) {
+    const Joint& j = model.joints[i];
+    withScrewKind(data.screw_kind[i], [&](auto K) {
+      data.v[i] = data.liMi[i].actInvMotion(data.v[j.parent]);
+      addJointMotion<K()>(j.screw, data.yd[i], data.v[i]);
+      data.a[i] = data.liMi[i].actInvMotion(data.a[j.parent]);
+      addCrossJointMotion<K()>(data.v[i], j.screw, data.yd[i], data.a[i]);
+      addJointMotion<K()>(j.screw, data.ydd[i], data.a[i]);
+    });
+  }
 }
 
 }  // namespace
@@ -26,21 +46,21 @@ template <class S>
 void forwardKinematics(const Model& model, Data<S>& data, const VectorA<S>& q) {
   const VectorA<S> zero = VectorA<S>::Zero(q.size());
   closeLoops(model, data, q, zero, zero);
-  placeBodies(model, data);
+  placeBodies<true>(model, data);
 }
 
 template <class S>
 void forwardKinematics(const Model& model, Data<S>& data, const VectorA<S>& q,
                        const VectorA<S>& qd) {
   closeLoops(model, data, q, qd, VectorA<S>::Zero(q.size()).eval());
-  placeBodies(model, data);
+  placeBodies<true>(model, data);
 }
 
 template <class S>
 void forwardKinematics(const Model& model, Data<S>& data, const VectorA<S>& q, const VectorA<S>& qd,
                        const VectorA<S>& qdd) {
   closeLoops(model, data, q, qd, qdd);
-  treeKinematics(model, data);
+  treeKinematicsImpl<true>(model, data);
 }
 
 template <class S>
@@ -51,24 +71,12 @@ void tcpKinematics(const Model& model, Data<S>& data, const VectorA<S>& q, const
     closeLoops(model, data, q, qd, zero);
   else
     closeLoops(model, data, model.tcp_support, q, qd, zero);
-  for (int i : model.tcp_support) placeBody(model, data, i);
+  for (int i : model.tcp_support) placeBody<true>(model, data, i);
 }
 
 template <class S>
 void treeKinematics(const Model& model, Data<S>& data) {
-  placeBodies(model, data);
-  data.v[0].setZero();
-  data.a[0].setZero();
-  for (int i = 1; i < model.nbodies(); ++i) {
-    const Joint& j = model.joints[i];
-    withScrewKind(unitScrewIndex(j.screw), [&](auto K) {
-      data.v[i] = data.liMi[i].actInvMotion(data.v[j.parent]);
-      addJointMotion<K()>(j.screw, data.yd[i], data.v[i]);
-      data.a[i] = data.liMi[i].actInvMotion(data.a[j.parent]);
-      addCrossJointMotion<K()>(data.v[i], j.screw, data.yd[i], data.a[i]);
-      addJointMotion<K()>(j.screw, data.ydd[i], data.a[i]);
-    });
-  }
+  treeKinematicsImpl<false>(model, data);
 }
 
 template <class S>

@@ -19,7 +19,7 @@ void tcpJacobian(const Model& model, Data<S>& data, const VectorA<S>& qd) {
     const Joint& joint = model.joints[j];
     const SE3<S>& X = data.oMi[j];
     Vector3<S> v, w;
-    const int k = unitScrewIndex(joint.screw);
+    const int k = data.screw_kind[j];
     if (k >= 3) {  // a revolute about the body frame's axis e_c through its origin
       w = X.R.col(k - 3);
       v = X.p.cross(w);

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <numbers>
 
+#include "hdmm/spatial/sincos.hpp"
+
 namespace hdmm {
 namespace {
 
@@ -18,7 +20,7 @@ Jet<S> acosJet(S u, const S& du, const S& ddu, bool& valid) {
   }
   const S s2 = S(1) - u * u;
   const S s = sqrt(s2);
-  return Jet<S>{acos(u), -du / s, -ddu / s - u * du * du / (s2 * s)};
+  return Jet<S>{acos(u), -du / s, -ddu / s - u * du * du / (s2 * s), u, s};
 }
 
 }  // namespace
@@ -28,7 +30,11 @@ Jet<S> linkAngle(const LoopTriangle& t, const S& l, bool& valid) {
   const double ab = t.r_a_m * t.r_b_m;
   const S u = (t.r_a_m * t.r_a_m + t.r_b_m * t.r_b_m - l * l) / (2.0 * ab);
   const Jet<S> psi = acosJet<S>(u, -l / ab, S(-1.0 / ab), valid);
-  return Jet<S>{t.theta_base_rad + t.sigma * psi.value, t.sigma * psi.d1, t.sigma * psi.d2};
+  // theta = theta_base + sigma psi, with cos psi = u and sin psi >= 0 (0 < psi < pi).
+  const S sin_sp = t.sigma * psi.sin;
+  return Jet<S>{t.theta_base_rad + t.sigma * psi.value, t.sigma * psi.d1, t.sigma * psi.d2,
+                t.cos_theta_base * psi.cos - t.sin_theta_base * sin_sp,
+                t.sin_theta_base * psi.cos + t.cos_theta_base * sin_sp};
 }
 
 template <class S>
@@ -38,7 +44,9 @@ Jet<S> barrelAngle(const LoopTriangle& t, const S& l, bool& valid) {
   const S du = 1.0 / (2.0 * ra) - d / (2.0 * ra * l * l);
   const S ddu = d / (ra * l * l * l);
   const Jet<S> beta = acosJet<S>(u, du, ddu, valid);
-  return Jet<S>{std::numbers::pi - t.sigma * beta.value, -t.sigma * beta.d1, -t.sigma * beta.d2};
+  // gamma = pi - sigma beta: cos gamma = -cos beta, sin gamma = sigma sin beta.
+  return Jet<S>{std::numbers::pi - t.sigma * beta.value, -t.sigma * beta.d1, -t.sigma * beta.d2,
+                -beta.cos, t.sigma * beta.sin};
 }
 
 double pinLength(const LoopTriangle& t, double theta_rad) {
@@ -60,6 +68,7 @@ void closeLoop(const Model& model, Data<S>& data, int j, const VectorA<S>& q, co
   bool valid = true;
   switch (joint.role) {
     case JointRole::Direct:
+      if (joint.type == JointType::Revolute) sinCos(l, jet.sin, jet.cos);
       break;
     case JointRole::LinkAngle:
       jet = linkAngle(act.triangle, l, valid);
@@ -77,6 +86,8 @@ void closeLoop(const Model& model, Data<S>& data, int j, const VectorA<S>& q, co
   }
   // y = f(q), yd = f' qd, ydd = f' qdd + f'' qd^2
   data.y[j] = jet.value;
+  data.cos_y[j] = jet.cos;
+  data.sin_y[j] = jet.sin;
   data.dy[j] = jet.d1;
   data.ddy[j] = jet.d2;
   data.yd[j] = jet.d1 * qd[a];

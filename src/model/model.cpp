@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "hdmm/model/data.hpp"
+#include "hdmm/model/joint_transform.hpp"
 
 namespace hdmm {
 namespace {
@@ -31,7 +32,9 @@ std::vector<int> Model::supportPath(int body) const {
 template <class S>
 Data<S>::Data(const Model& model) {
   const std::size_t n = static_cast<std::size_t>(model.nbodies());
-  for (auto* vec : {&y, &yd, &ydd, &dy, &ddy, &tau}) vec->assign(n, S(0));
+  for (auto* vec : {&y, &yd, &ydd, &dy, &ddy, &sin_y, &tau}) vec->assign(n, S(0));
+  cos_y.assign(n, S(1));
+  for (const Joint& j : model.joints) screw_kind.push_back(unitScrewIndex(j.screw));
   liMi.assign(n, SE3<S>::Identity());
   oMi.assign(n, SE3<S>::Identity());
   v.assign(n, Vector6<S>::Zero());

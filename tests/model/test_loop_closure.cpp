@@ -83,5 +83,23 @@ TEST_F(LoopClosure, ImpossibleStrokeIsFlagged) {
   EXPECT_EQ(data.open_loop_actuator, 0);
 }
 
+// cos_y and sin_y come from the triangle (law of cosines, sin from sqrt(1 - cos^2)), not from
+// y: they must be the cos and sin of the y the acos gives, to rounding (1e-14 on unit values).
+TEST_F(LoopClosure, TriangleCosineAndSineAreThoseOfTheAngle) {
+  double worst = 0;
+  for (int n = 0; n < 500; ++n) {
+    const VectorA<double> q = test::randomStrokes(model, rng);
+    const VectorA<double> qd = test::randomVector(3, rng, 0.3);
+    closeLoops(model, data, q, qd, qd);
+    ASSERT_TRUE(data.loops_closed);
+    for (int j = 1; j < model.nbodies(); ++j) {
+      if (model.joints[j].type != JointType::Revolute) continue;
+      worst = std::max({worst, std::abs(data.cos_y[j] - std::cos(data.y[j])),
+                        std::abs(data.sin_y[j] - std::sin(data.y[j]))});
+    }
+  }
+  EXPECT_LT(worst, 1e-14);
+}
+
 }  // namespace
 }  // namespace hdmm

@@ -19,6 +19,7 @@
 #include "hdmm/spatial/exp.hpp"
 #include "hdmm/spatial/inertia.hpp"
 #include "hdmm/spatial/se3.hpp"
+#include "hdmm/spatial/sincos.hpp"
 #include "hdmm/spatial/twist.hpp"
 
 namespace hdmm {
@@ -452,6 +453,37 @@ TEST(SpatialDual, MassDerivativeOfMomentumIsUnitMassMomentum) {
     worst = std::max({worst, relDiff(d1, unit), relDiff(d2, unit), relDiff(d3, unit_A)});
   }
   EXPECT_LT(worst, kTol);
+}
+
+// The inline sinCos against std::sin and std::cos: within 1 ulp of 1 (2.2e-16) on angles up to
+// 100 rad, where it reduces by pi/2 itself, and equal beyond 1e5 rad, where it defers to std.
+TEST(SpatialDouble, SinCosMatchesTheStandardLibrary) {
+  std::mt19937 rng(31);
+  double worst = 0;
+  for (double range : {1.0, 4.0, 100.0}) {
+    std::uniform_real_distribution<double> u(-range, range);
+    for (int n = 0; n < 100 * kSamples; ++n) {
+      const double x = u(rng);
+      double s, c;
+      sinCos(x, s, c);
+      worst = std::max({worst, std::abs(s - std::sin(x)), std::abs(c - std::cos(x))});
+    }
+  }
+  EXPECT_LE(worst, 0x1p-52);
+  for (double x : {1e5, -3e7, 1e300}) {
+    double s, c;
+    sinCos(x, s, c);
+    EXPECT_EQ(s, std::sin(x));
+    EXPECT_EQ(c, std::cos(x));
+  }
+}
+
+TEST(SpatialDual, SinCosCarriesTheDerivative) {
+  const Dual x(0.7, Eigen::Matrix<double, 1, 1>(2.0));
+  Dual s, c;
+  sinCos(x, s, c);
+  EXPECT_NEAR(s.derivatives()[0], 2.0 * std::cos(0.7), 1e-15);
+  EXPECT_NEAR(c.derivatives()[0], -2.0 * std::sin(0.7), 1e-15);
 }
 
 }  // namespace

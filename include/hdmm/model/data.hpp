@@ -16,8 +16,11 @@ struct Data {
   // Tree coordinates and their loop-closure derivatives w.r.t. the actuator stroke:
   // y_j = y_j(q_a), dy_j = dy_j/dq_a, ddy_j = d2y_j/dq_a2, with a = joints[j].actuator.
   std::vector<S> y, yd, ydd, dy, ddy;
-  bool loops_closed = true;  // false when a stroke makes an actuator triangle impossible
+  std::vector<S> cos_y, sin_y;  // of the revolute joints' y, set by closeLoops
+  bool loops_closed = true;     // false when a stroke makes an actuator triangle impossible
   int open_loop_actuator = -1;
+
+  std::vector<int> screw_kind;  // unitScrewIndex of each joint's screw (constant per model)
 
   std::vector<SE3<S>> liMi;     // X_{parent(i), i}
   std::vector<SE3<S>> oMi;      // X_{W, i} (forwardKinematics; RNEA needs no world poses)

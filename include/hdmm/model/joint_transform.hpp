@@ -11,6 +11,7 @@
 
 #include "hdmm/model/model.hpp"
 #include "hdmm/spatial/exp.hpp"
+#include "hdmm/spatial/sincos.hpp"
 
 namespace hdmm {
 
@@ -48,60 +49,74 @@ decltype(auto) withScrewKind(int k, F&& f) {
   }
 }
 
-// K = unitScrewIndex(joint.screw).
-template <int K, class S>
-SE3<S> jointTransform(const Joint& joint, const S& y) {
+// R = R_p Rot_ax(y) from c = cos y, s = sin y: two columns of R_p rotated, no 3x3 product.
+template <class S>
+HDMM_ALWAYS_INLINE void setRevolute(const Joint& joint, int ax, const S& c, const S& s, SE3<S>& X) {
+  static constexpr int kNext[3] = {1, 2, 0};
+  const int a = kNext[ax], b = kNext[a];  // Rot: e_a -> c e_a + s e_b
   const Matrix3<double>& P = joint.placement.R;
+  for (int r = 0; r < 3; ++r) {
+    X.R(r, ax) = S(P(r, ax));
+    X.R(r, a) = c * P(r, a) + s * P(r, b);
+    X.R(r, b) = c * P(r, b) - s * P(r, a);
+    X.p[r] = S(joint.placement.p[r]);
+  }
+}
+
+template <class S>
+HDMM_ALWAYS_INLINE void setPrismatic(const Joint& joint, int k, const S& y, SE3<S>& X) {
+  const Matrix3<double>& P = joint.placement.R;
+  for (int r = 0; r < 3; ++r) {
+    for (int col = 0; col < 3; ++col) X.R(r, col) = S(P(r, col));
+    X.p[r] = joint.placement.p[r] + P(r, k) * y;
+  }
+}
+
+// K = unitScrewIndex(joint.screw). With c, s given (cos y and sin y, known to the loop closure
+// from its triangle), a revolute takes no sin or cos.
+template <int K, class S>
+SE3<S> jointTransform(const Joint& joint, const S& y, const S* c = nullptr, const S* s = nullptr) {
   SE3<S> X;
   if constexpr (K >= 3) {
-    using std::cos;
-    using std::sin;
-    const S c = cos(y), s = sin(y);
-    constexpr int ax = K - 3, a = (ax + 1) % 3, b = (ax + 2) % 3;  // Rot: e_a -> c e_a + s e_b
-    for (int r = 0; r < 3; ++r) {
-      X.R(r, ax) = S(P(r, ax));
-      X.R(r, a) = c * P(r, a) + s * P(r, b);
-      X.R(r, b) = c * P(r, b) - s * P(r, a);
-      X.p[r] = S(joint.placement.p[r]);
+    if (c) {
+      setRevolute(joint, K - 3, *c, *s, X);
+    } else {
+      S cy, sy;
+      sinCos(y, sy, cy);
+      setRevolute(joint, K - 3, cy, sy, X);
     }
   } else if constexpr (K >= 0) {
-    for (int r = 0; r < 3; ++r) {
-      for (int col = 0; col < 3; ++col) X.R(r, col) = S(P(r, col));
-      X.p[r] = joint.placement.p[r] + P(r, K) * y;
-    }
+    setPrismatic(joint, K, y, X);
   } else {
     X = joint.placement.cast<S>() * expJoint<S>(joint.screw, y);
   }
   return X;
 }
 
-// The same with the kind found at run time (straight-line code: a dispatch through
+// The same with the kind k found at run time (straight-line code: a dispatch through
 // withScrewKind would return X through memory and stall the loads that follow).
 template <class S>
-SE3<S> jointTransform(const Joint& joint, const S& y) {
-  const int k = unitScrewIndex(joint.screw);
+SE3<S> jointTransform(const Joint& joint, int k, const S& y, const S* c = nullptr,
+                      const S* s = nullptr) {
   if (k < 0) return jointTransform<-1, S>(joint, y);
-  const Matrix3<double>& P = joint.placement.R;
   SE3<S> X;
   if (k >= 3) {
-    using std::cos;
-    using std::sin;
-    const S c = cos(y), s = sin(y);
-    static constexpr int kNext[3] = {1, 2, 0};
-    const int ax = k - 3, a = kNext[ax], b = kNext[a];  // Rot: e_a -> c e_a + s e_b
-    for (int r = 0; r < 3; ++r) {
-      X.R(r, ax) = S(P(r, ax));
-      X.R(r, a) = c * P(r, a) + s * P(r, b);
-      X.R(r, b) = c * P(r, b) - s * P(r, a);
-      X.p[r] = S(joint.placement.p[r]);
+    if (c) {
+      setRevolute(joint, k - 3, *c, *s, X);
+    } else {
+      S cy, sy;
+      sinCos(y, sy, cy);
+      setRevolute(joint, k - 3, cy, sy, X);
     }
   } else {
-    for (int r = 0; r < 3; ++r) {
-      for (int col = 0; col < 3; ++col) X.R(r, col) = S(P(r, col));
-      X.p[r] = joint.placement.p[r] + P(r, k) * y;
-    }
+    setPrismatic(joint, k, y, X);
   }
   return X;
+}
+
+template <class S>
+SE3<S> jointTransform(const Joint& joint, const S& y) {
+  return jointTransform<S>(joint, unitScrewIndex(joint.screw), y);
 }
 
 // out += S y (a twist or acceleration in the joint's frame).

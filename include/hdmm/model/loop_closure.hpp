@@ -13,7 +13,8 @@ namespace hdmm {
 
 template <class S>
 struct Jet {
-  S value, d1, d2;  // f(l), f'(l), f''(l)
+  S value, d1, d2;           // f(l), f'(l), f''(l)
+  S cos = S(1), sin = S(0);  // cos f, sin f for the angles, from the triangle (no acos, sincos)
 };
 
 // Valid for |cos| < 1 (a proper triangle); `valid` is cleared otherwise and the result clamped.
@@ -24,7 +25,8 @@ Jet<S> barrelAngle(const LoopTriangle& tri, const S& l, bool& valid);
 // l(theta) = sqrt(r_a^2 + r_b^2 - 2 r_a r_b cos(sigma (theta - theta_base))), the inverse map.
 double pinLength(const LoopTriangle& tri, double theta_rad);
 
-// y, yd, ydd, dy, ddy of every tree joint from the actuator state (q, qd, qdd).
+// y, yd, ydd, dy, ddy of every tree joint from the actuator state (q, qd, qdd), and cos_y,
+// sin_y of the revolute ones.
 template <class S>
 void closeLoops(const Model& model, Data<S>& data, const VectorA<S>& q, const VectorA<S>& qd,
                 const VectorA<S>& qdd);

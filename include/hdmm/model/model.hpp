@@ -46,6 +46,7 @@ struct LoopTriangle {
   double r_b_m = 0;           // |JB|
   double sigma = 1;           // orientation of (J, A, B) about the axis: +1 or -1
   double theta_base_rad = 0;  // the branch of the assembly, fixed at build time
+  double cos_theta_base = 1, sin_theta_base = 0;  // of theta_base_rad, set with it
 };
 
 enum class ActuatorKind { Direct, Linear };
