@@ -113,17 +113,19 @@ BENCHMARK(BM_ClikStep);
 
 // The whole per-step pipeline: the CLIK sample and RK4 advance (with the TCP J and Jdot), the
 // RNEA with actuator bodies in dual numbers (f0 and df/dm at once) and the projection to
-// actuator forces.
+// actuator forces. The RNEA takes the sample's loop closure from the stepper (the same q, qd)
+// instead of closing the loops again.
 void BM_PerStepPipeline(benchmark::State& state) {
   const Fixture& f = fixture();
   hdmm::IkStepper stepper(f.model, *f.trajectory, f.options);
   hdmm::Data<hdmm::Dual> dual(f.model);
+  const hdmm::Dual unit_payload(0.0, Eigen::Matrix<double, 1, 1>(1.0));
   hdmm::IkResult res;
   hdmm::IkSample s;
   if (!stepper.start()) state.SkipWithError("no initial pose");
   for (auto _ : state) {
     benchmark::DoNotOptimize(stepper.sample(s, res));
-    rneaDual(f, dual, s);
+    hdmm::rneaOnClosedLoops(f.model, dual, stepper.data(), s.qd_m_s, s.qdd_m_s2, unit_payload);
     benchmark::DoNotOptimize(dual.actuator_force);
     advanceOrRestart(state, stepper);
   }

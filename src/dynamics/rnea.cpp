@@ -141,17 +141,12 @@ bool derivativeFree(const VectorA<Dual>& x) {
   return true;
 }
 
-// rnea<Dual> when only the payload m carries a derivative: the kinematics run in double, in
-// data.plain[0]; tau is affine in m, and d tau/dm comes from the payload's own wrench carried
-// down the TCP's support path (the other bodies' wrenches do not depend on m).
-void rneaPayloadDual(const Model& model, Data<Dual>& data, const VectorA<Dual>& q,
-                     const VectorA<Dual>& qd, const VectorA<Dual>& qdd, const Dual& payload_kg) {
+// rnea<Dual> when only the payload m carries a derivative, its loops closed in double in
+// data.plain[0]: the passes run in double there; tau is affine in m, and d tau/dm comes from the
+// payload's own wrench carried down the TCP's support path (the other bodies' wrenches do not
+// depend on m).
+void payloadDualPasses(const Model& model, Data<Dual>& data, const Dual& payload_kg) {
   Data<double>& p = data.plain[0];
-  const int n = model.nq();
-  VectorA<double> qv(n), qdv(n), qddv(n);
-  for (int a = 0; a < n; ++a)
-    qv[a] = q[a].value(), qdv[a] = qd[a].value(), qddv[a] = qdd[a].value();
-  closeLoops(model, p, qv, qdv, qddv);
   rneaPasses<true>(model, p, payload_kg.value());
 
   const int tcp_body = model.tcp().body;
@@ -179,6 +174,7 @@ void rneaPayloadDual(const Model& model, Data<Dual>& data, const VectorA<Dual>& 
   }
   data.loops_closed = p.loops_closed;
   data.open_loop_actuator = p.open_loop_actuator;
+  projectToActuators(model, data);
 }
 
 }  // namespace
@@ -193,14 +189,37 @@ void rnea(const Model& model, Data<S>& data, const VectorA<S>& q, const VectorA<
           const VectorA<S>& qdd, const S& payload_kg) {
   if constexpr (std::is_same_v<S, Dual>) {
     if (derivativeFree(q) && derivativeFree(qd) && derivativeFree(qdd)) {
-      rneaPayloadDual(model, data, q, qd, qdd, payload_kg);
-      projectToActuators(model, data);
+      const int n = model.nq();
+      VectorA<double> qv(n), qdv(n), qddv(n);
+      for (int a = 0; a < n; ++a)
+        qv[a] = q[a].value(), qdv[a] = qd[a].value(), qddv[a] = qdd[a].value();
+      closeLoops(model, data.plain[0], qv, qdv, qddv);
+      payloadDualPasses(model, data, payload_kg);
       return;
     }
   }
   closeLoops(model, data, q, qd, qdd);
   rneaPasses<true>(model, data, payload_kg);
   projectToActuators(model, data);
+}
+
+void rneaOnClosedLoops(const Model& model, Data<Dual>& data, const Data<double>& closed,
+                       const VectorA<double>& qd, const VectorA<double>& qdd,
+                       const Dual& payload_kg) {
+  Data<double>& p = data.plain[0];
+  for (int i = 1; i < model.nbodies(); ++i) {
+    const int a = model.joints[i].actuator;
+    p.y[i] = closed.y[i];
+    p.cos_y[i] = closed.cos_y[i];
+    p.sin_y[i] = closed.sin_y[i];
+    p.dy[i] = closed.dy[i];
+    p.ddy[i] = closed.ddy[i];
+    p.yd[i] = closed.yd[i];
+    p.ydd[i] = closed.dy[i] * qdd[a] + closed.ddy[i] * qd[a] * qd[a];  // as closeLoops
+  }
+  p.loops_closed = closed.loops_closed;
+  p.open_loop_actuator = closed.open_loop_actuator;
+  payloadDualPasses(model, data, payload_kg);
 }
 
 template <class S>

@@ -70,7 +70,7 @@ void tcpKinematics(const Model& model, Data<S>& data, const VectorA<S>& q, const
   if (close_all_loops)
     closeLoops(model, data, q, qd, zero);
   else
-    closeLoops(model, data, model.tcp_support, q, qd, zero);
+    closeLoops(model, data, model.tcp_support, q, qd, zero, false);
   for (int i : model.tcp_support) placeBody<true>(model, data, i);
 }
 

@@ -287,7 +287,8 @@ struct Stepper final : IkStepper::Impl {
     const Joints q3 = q + 0.5 * h * v2, v3 = qd + 0.5 * h * k2a;
     const Joints k3a = ev.rate(t + 0.5 * h, q3, v3);
     const Joints q4 = q + h * v3, v4 = qd + h * k3a;
-    const Joints k4a = ev.rate(t + h, q4, v4);
+    // t + h as the next sample computes it, so that its reference comes from the cache.
+    const Joints k4a = ev.rate(static_cast<double>(k) * h, q4, v4);
     q += h / 6.0 * (qd + 2.0 * v2 + 2.0 * v3 + v4);
     qd += h / 6.0 * (qdd + 2.0 * k2a + 2.0 * k3a + k4a);
   }

@@ -2,6 +2,7 @@
 
 #include "hdmm/kinematics/forward_kinematics.hpp"
 #include "hdmm/model/joint_transform.hpp"
+#include "hdmm/spatial/vec3.hpp"
 
 namespace hdmm {
 
@@ -22,7 +23,7 @@ void tcpJacobian(const Model& model, Data<S>& data, const VectorA<S>& qd) {
     const int k = data.screw_kind[j];
     if (k >= 3) {  // a revolute about the body frame's axis e_c through its origin
       w = X.R.col(k - 3);
-      v = X.p.cross(w);
+      v = v3::cross<S>(X.p, w);
     } else if (k >= 0) {
       v = X.R.col(k);
       w.setZero();
@@ -30,31 +31,42 @@ void tcpJacobian(const Model& model, Data<S>& data, const VectorA<S>& qd) {
       const Vector6<S> col = X.actMotion(joint.screw.cast<S>());
       v = col.template head<3>(), w = col.template tail<3>();
     }
-    const Vector3<S> vdot = wV.cross(v) + vV.cross(w), wdot = wV.cross(w);
+    const Vector3<S> wVv = v3::cross<S>(wV, v), vVw = v3::cross<S>(vV, w),
+                     wdot = v3::cross<S>(wV, w);
     const S& yd = data.yd[j];
-    vV += v * yd;
-    wV += w * yd;
     const int a = joint.actuator;
     const S& dy = data.dy[j];
     const S ddq = data.ddy[j] * qd[a];
+    S* js = &data.Js(0, a);
+    S* jsdot = &data.Jsdot(0, a);
     for (int r = 0; r < 3; ++r) {
-      data.Js(r, a) += v[r] * dy;
-      data.Js(r + 3, a) += w[r] * dy;
-      data.Jsdot(r, a) += vdot[r] * dy + v[r] * ddq;
-      data.Jsdot(r + 3, a) += wdot[r] * dy + w[r] * ddq;
+      vV[r] += v[r] * yd;
+      wV[r] += w[r] * yd;
+      js[r] += v[r] * dy;
+      js[r + 3] += w[r] * dy;
+      jsdot[r] += (wVv[r] + vVw[r]) * dy + v[r] * ddq;
+      jsdot[r + 3] += wdot[r] * dy + w[r] * ddq;
     }
   }
-  data.p_WT = framePose(model, data, model.tcp_frame).p;
-  const Vector3<S>& r = data.p_WT;
+  const Frame& tcp = model.tcp();
+  const SE3<S>& X = data.oMi[tcp.body];
+  const Vector3<S> Rp = v3::rotate<S>(X.R, tcp.placement.p);
+  for (int r = 0; r < 3; ++r) data.p_WT[r] = Rp[r] + X.p[r];
+  const Vector3<S>& p = data.p_WT;
+  Vector3<S> rdot = Vector3<S>::Zero();
   for (int a = 0; a < n; ++a) {
-    const Vector3<S> w = data.Js.col(a).template tail<3>();
-    data.J.col(a) = data.Js.col(a).template head<3>() - r.cross(w);
+    const S* js = &data.Js(0, a);
+    const Vector3<S> rw = v3::cross<S>(p, js + 3);
+    for (int r = 0; r < 3; ++r) {
+      data.J(r, a) = js[r] - rw[r];
+      rdot[r] += data.J(r, a) * qd[a];
+    }
   }
-  const Vector3<S> rdot = data.J * qd;
   for (int a = 0; a < n; ++a) {
-    const Vector3<S> w = data.Js.col(a).template tail<3>();
-    const Vector3<S> wdot = data.Jsdot.col(a).template tail<3>();
-    data.Jdot.col(a) = -rdot.cross(w) + data.Jsdot.col(a).template head<3>() - r.cross(wdot);
+    const S* js = &data.Js(0, a);
+    const S* jsdot = &data.Jsdot(0, a);
+    const Vector3<S> rdw = v3::cross<S>(rdot, js + 3), rwdot = v3::cross<S>(p, jsdot + 3);
+    for (int r = 0; r < 3; ++r) data.Jdot(r, a) = jsdot[r] - rdw[r] - rwdot[r];
   }
 }
 

@@ -9,7 +9,8 @@ namespace hdmm {
 namespace {
 
 // f = acos(u(l)): f' = -u'/sqrt(1-u^2), f'' = -u''/sqrt(1-u^2) - u u'^2 / (1-u^2)^(3/2).
-template <class S>
+// kAngle false: f itself is left 0 (poses need only cos f = u and sin f; acos is half the cost).
+template <bool kAngle, class S>
 Jet<S> acosJet(S u, const S& du, const S& ddu, bool& valid) {
   using std::acos;
   using std::sqrt;
@@ -20,16 +21,14 @@ Jet<S> acosJet(S u, const S& du, const S& ddu, bool& valid) {
   }
   const S s2 = S(1) - u * u;
   const S s = sqrt(s2);
-  return Jet<S>{acos(u), -du / s, -ddu / s - u * du * du / (s2 * s), u, s};
+  return Jet<S>{kAngle ? S(acos(u)) : S(0), -du / s, -ddu / s - u * du * du / (s2 * s), u, s};
 }
 
-}  // namespace
-
-template <class S>
-Jet<S> linkAngle(const LoopTriangle& t, const S& l, bool& valid) {
+template <bool kAngle, class S>
+Jet<S> linkAngleJet(const LoopTriangle& t, const S& l, bool& valid) {
   const double ab = t.r_a_m * t.r_b_m;
   const S u = (t.r_a_m * t.r_a_m + t.r_b_m * t.r_b_m - l * l) / (2.0 * ab);
-  const Jet<S> psi = acosJet<S>(u, -l / ab, S(-1.0 / ab), valid);
+  const Jet<S> psi = acosJet<kAngle, S>(u, -l / ab, S(-1.0 / ab), valid);
   // theta = theta_base + sigma psi, with cos psi = u and sin psi >= 0 (0 < psi < pi).
   const S sin_sp = t.sigma * psi.sin;
   return Jet<S>{t.theta_base_rad + t.sigma * psi.value, t.sigma * psi.d1, t.sigma * psi.d2,
@@ -37,16 +36,28 @@ Jet<S> linkAngle(const LoopTriangle& t, const S& l, bool& valid) {
                 t.sin_theta_base * psi.cos + t.cos_theta_base * sin_sp};
 }
 
-template <class S>
-Jet<S> barrelAngle(const LoopTriangle& t, const S& l, bool& valid) {
+template <bool kAngle, class S>
+Jet<S> barrelAngleJet(const LoopTriangle& t, const S& l, bool& valid) {
   const double ra = t.r_a_m, d = ra * ra - t.r_b_m * t.r_b_m;
   const S u = l / (2.0 * ra) + d / (2.0 * ra * l);
   const S du = 1.0 / (2.0 * ra) - d / (2.0 * ra * l * l);
   const S ddu = d / (ra * l * l * l);
-  const Jet<S> beta = acosJet<S>(u, du, ddu, valid);
+  const Jet<S> beta = acosJet<kAngle, S>(u, du, ddu, valid);
   // gamma = pi - sigma beta: cos gamma = -cos beta, sin gamma = sigma sin beta.
   return Jet<S>{std::numbers::pi - t.sigma * beta.value, -t.sigma * beta.d1, -t.sigma * beta.d2,
                 -beta.cos, t.sigma * beta.sin};
+}
+
+}  // namespace
+
+template <class S>
+Jet<S> linkAngle(const LoopTriangle& t, const S& l, bool& valid) {
+  return linkAngleJet<true>(t, l, valid);
+}
+
+template <class S>
+Jet<S> barrelAngle(const LoopTriangle& t, const S& l, bool& valid) {
+  return barrelAngleJet<true>(t, l, valid);
 }
 
 double pinLength(const LoopTriangle& t, double theta_rad) {
@@ -57,24 +68,28 @@ double pinLength(const LoopTriangle& t, double theta_rad) {
 namespace {
 
 // y_j, dy_j, ddy_j, yd_j, ydd_j of tree joint j; clears data.loops_closed on an open loop.
+// Without angles, y_j of a loop angle about a coordinate axis is left as it was.
 template <class S>
 void closeLoop(const Model& model, Data<S>& data, int j, const VectorA<S>& q, const VectorA<S>& qd,
-               const VectorA<S>& qdd) {
+               const VectorA<S>& qdd, bool angles) {
   const Joint& joint = model.joints[j];
   const int a = joint.actuator;
   const Actuator& act = model.actuators[a];
   const S l = q[a] + act.offset_m;
   Jet<S> jet{l, S(1), S(0)};
   bool valid = true;
+  const bool angle = angles || data.screw_kind[j] < 3;
   switch (joint.role) {
     case JointRole::Direct:
       if (joint.type == JointType::Revolute) sinCos(l, jet.sin, jet.cos);
       break;
     case JointRole::LinkAngle:
-      jet = linkAngle(act.triangle, l, valid);
+      jet = angle ? linkAngleJet<true>(act.triangle, l, valid)
+                  : linkAngleJet<false>(act.triangle, l, valid);
       break;
     case JointRole::BarrelAngle:
-      jet = barrelAngle(act.triangle, l, valid);
+      jet = angle ? barrelAngleJet<true>(act.triangle, l, valid)
+                  : barrelAngleJet<false>(act.triangle, l, valid);
       break;
     case JointRole::RodSlide:
       jet.value = l - act.rod_frame_offset_m;
@@ -85,7 +100,7 @@ void closeLoop(const Model& model, Data<S>& data, int j, const VectorA<S>& q, co
     data.open_loop_actuator = a;
   }
   // y = f(q), yd = f' qd, ydd = f' qdd + f'' qd^2
-  data.y[j] = jet.value;
+  if (angle) data.y[j] = jet.value;
   data.cos_y[j] = jet.cos;
   data.sin_y[j] = jet.sin;
   data.dy[j] = jet.d1;
@@ -101,15 +116,15 @@ void closeLoops(const Model& model, Data<S>& data, const VectorA<S>& q, const Ve
                 const VectorA<S>& qdd) {
   data.loops_closed = true;
   data.open_loop_actuator = -1;
-  for (int j = 1; j < model.nbodies(); ++j) closeLoop(model, data, j, q, qd, qdd);
+  for (int j = 1; j < model.nbodies(); ++j) closeLoop(model, data, j, q, qd, qdd, true);
 }
 
 template <class S>
 void closeLoops(const Model& model, Data<S>& data, const std::vector<int>& joints,
-                const VectorA<S>& q, const VectorA<S>& qd, const VectorA<S>& qdd) {
+                const VectorA<S>& q, const VectorA<S>& qd, const VectorA<S>& qdd, bool angles) {
   data.loops_closed = true;
   data.open_loop_actuator = -1;
-  for (int j : joints) closeLoop(model, data, j, q, qd, qdd);
+  for (int j : joints) closeLoop(model, data, j, q, qd, qdd, angles);
 }
 
 template Jet<double> linkAngle(const LoopTriangle&, const double&, bool&);
@@ -121,8 +136,9 @@ template void closeLoops(const Model&, Data<double>&, const VectorA<double>&,
 template void closeLoops(const Model&, Data<Dual>&, const VectorA<Dual>&, const VectorA<Dual>&,
                          const VectorA<Dual>&);
 template void closeLoops(const Model&, Data<double>&, const std::vector<int>&,
-                         const VectorA<double>&, const VectorA<double>&, const VectorA<double>&);
+                         const VectorA<double>&, const VectorA<double>&, const VectorA<double>&,
+                         bool);
 template void closeLoops(const Model&, Data<Dual>&, const std::vector<int>&, const VectorA<Dual>&,
-                         const VectorA<Dual>&, const VectorA<Dual>&);
+                         const VectorA<Dual>&, const VectorA<Dual>&, bool);
 
 }  // namespace hdmm

@@ -2,13 +2,16 @@
 // actuator bodies (a branching tree of 7 bodies): the RNEA in body frames against the world-frame
 // RNEA (gravity through X_{W,i}, 6x6 inertias), rnea<Dual> with derivative-free kinematics against
 // the all-Dual recursion, and the TCP Jacobian derivative against the 6x6 dAd recursion of the
-// paper (Algorithm 1, line 18). Same physics, other rounding: tolerance 1e-12 relative.
+// paper (Algorithm 1, line 18), and the RNEA on the CLIK sample's loop closure against rnea<Dual>
+// closing the loops itself. Same physics, other rounding: tolerance 1e-12 relative.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 
 #include "hdmm/dynamics/rnea.hpp"
+#include "hdmm/io/trajectory_config.hpp"
 #include "hdmm/kinematics/forward_kinematics.hpp"
+#include "hdmm/kinematics/inverse_differential_kinematics.hpp"
 #include "hdmm/kinematics/jacobian.hpp"
 #include "hdmm/model/loop_closure.hpp"
 #include "hdmm/spatial/twist.hpp"
@@ -113,6 +116,36 @@ TEST(FastPaths, JacobianDerivativeEqualsSixBySixRecursion) {
     }
     worst = std::max({worst, (data.Js - Js).norm() / Js.norm(),
                       (data.Jsdot - Jsdot).norm() / std::max(Jsdot.norm(), 1.0)});
+  }
+  EXPECT_LT(worst, kTol);
+}
+
+// The pipeline's RNEA reuses the loops IkStepper::sample closed at (q, qd), including the barrel
+// joints' (all loops), and the RK4 stages between samples must not leave stale values behind.
+TEST(FastPaths, RneaOnTheStepperLoopClosureEqualsRnea) {
+  const Model model = test::referenceModel();
+  const auto root = io::YamlReader::fromFile(test::referenceConfigPath());
+  const auto trajectory = io::loadTrajectory(root.child("trajectory"));
+  const IkOptions options = io::loadIkOptions(root, model);
+  IkStepper stepper(model, *trajectory, options);
+  ASSERT_TRUE(stepper.start());
+  Data<Dual> fast(model), ref(model);
+  const Dual payload(80.0, Eigen::Matrix<double, 1, 1>(1.0));
+  IkResult res;
+  IkSample s;
+  double worst = 0;
+  for (int n = 0; n < kSamples; ++n) {
+    ASSERT_EQ(stepper.sample(s, res), IkStatus::Ok);
+    rneaOnClosedLoops(model, fast, stepper.data(), s.qd_m_s, s.qdd_m_s2, payload);
+    rnea<Dual>(model, ref, s.q_m.cast<Dual>(), s.qd_m_s.cast<Dual>(), s.qdd_m_s2.cast<Dual>(),
+               payload);
+    for (int a = 0; a < model.nq(); ++a) {
+      const Dual& f = fast.actuator_force[a];
+      const Dual& g = ref.actuator_force[a];
+      worst = std::max(
+          {worst, relDiff(f.value(), g.value()), relDiff(f.derivatives()[0], g.derivatives()[0])});
+    }
+    for (int k = 0; k < 20; ++k) stepper.advance();  // about 6 s of the spiral in all
   }
   EXPECT_LT(worst, kTol);
 }

@@ -23,6 +23,14 @@ template <class S>
 void rnea(const Model& model, Data<S>& data, const VectorA<S>& q, const VectorA<S>& qd,
           const VectorA<S>& qdd, const S& payload_kg);
 
+// rnea<Dual> at a derivative-free state (q, qd, qdd) whose loops are already closed at (q, qd),
+// in `closed` (IkStepper::data() after sample(): y, cos_y, sin_y, yd, dy, ddy of every joint):
+// the loop closure is not done again, only ydd = dy qdd + ddy qd^2 completed. The same results
+// as rnea<Dual>(model, data, q, qd, qdd, payload_kg).
+void rneaOnClosedLoops(const Model& model, Data<Dual>& data, const Data<double>& closed,
+                       const VectorA<double>& qd, const VectorA<double>& qdd,
+                       const Dual& payload_kg);
+
 // Tree joint forces data.tau from the tree coordinates already in data.y, yd, ydd (the
 // spanning tree alone, as serial-chain libraries compute it).
 template <class S>

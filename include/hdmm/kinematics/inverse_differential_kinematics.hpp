@@ -83,9 +83,10 @@ class IkStepper {
 
   // Back to sample 0: the initial pose search and rate; false if no strokes reach the start.
   bool start();
-  // Evaluates the current sample into s (the kinematics at (q, qd) stay in data(): y of every
-  // joint, the TCP's support path poses, TCP pose, J, Jdot); returns the first limit it
-  // violates, with its details in res, or Ok.
+  // Evaluates the current sample into s (the kinematics at (q, qd) stay in data(): the loop
+  // closure of every joint, y, cos_y, sin_y, yd, dy, ddy, as rneaOnClosedLoops takes it; the
+  // TCP's support path poses, TCP pose, J, Jdot); returns the first limit it violates, with its
+  // details in res, or Ok.
   IkStatus sample(IkSample& s, IkResult& res);
   // Integrates (q, qd) to the next sample: RK4 in Clik mode, Euler in Paper mode.
   void advance();

@@ -96,8 +96,8 @@ SE3<S> jointTransform(const Joint& joint, const S& y, const S* c = nullptr, cons
 // The same with the kind k found at run time (straight-line code: a dispatch through
 // withScrewKind would return X through memory and stall the loads that follow).
 template <class S>
-SE3<S> jointTransform(const Joint& joint, int k, const S& y, const S* c = nullptr,
-                      const S* s = nullptr) {
+HDMM_ALWAYS_INLINE SE3<S> jointTransform(const Joint& joint, int k, const S& y,
+                                         const S* c = nullptr, const S* s = nullptr) {
   if (k < 0) return jointTransform<-1, S>(joint, y);
   SE3<S> X;
   if (k >= 3) {

@@ -32,8 +32,11 @@ void closeLoops(const Model& model, Data<S>& data, const VectorA<S>& q, const Ve
                 const VectorA<S>& qdd);
 // The same for the listed joints only (e.g. Model::tcp_support, what the TCP Jacobian needs);
 // loops_closed then reports their loops alone, and the other joints keep their values.
+// angles false: y of the loop angles about a coordinate axis is not computed (poses need only
+// their cos_y, sin_y; the acos is most of the cost) and keeps its old value.
 template <class S>
 void closeLoops(const Model& model, Data<S>& data, const std::vector<int>& joints,
-                const VectorA<S>& q, const VectorA<S>& qd, const VectorA<S>& qdd);
+                const VectorA<S>& q, const VectorA<S>& qd, const VectorA<S>& qdd,
+                bool angles = true);
 
 }  // namespace hdmm
