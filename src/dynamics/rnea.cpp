@@ -49,14 +49,14 @@ HDMM_ALWAYS_INLINE void unitPointWrench(const Vector3<double>& c, const Vector3<
 }
 
 // The payload's centre in the TCP body's frame.
-Vector3<double> payloadCentre(const Model& model) {
+HDMM_ALWAYS_INLINE Vector3<double> payloadCentre(const Model& model) {
   return model.tcp().placement.act(model.payload_offset_m);
 }
 
 // v_i, a_i - g and f_i of body i from its parent's, K = unitScrewIndex of its joint; on
 // 3-vector locals, stored once (mixing 3-wide scalar and 2-wide packet access of the same
 // 6-vectors stalls store forwarding). kTrig: cos_y, sin_y are the loop closure's.
-template <int K, bool kTrig, class S>
+template <int K, bool kAligned, bool kTrig, class S>
 HDMM_ALWAYS_INLINE void forwardBody(const Model& model, Data<S>& data, int i, const S& payload_kg) {
   const Joint& j = model.joints[i];
   const SE3<S>& X = data.liMi[i] =
@@ -67,17 +67,17 @@ HDMM_ALWAYS_INLINE void forwardBody(const Model& model, Data<S>& data, int i, co
   if (j.parent == 0) {  // the base is at rest, its acceleration -g: three products of zero
     w.setZero(), v.setZero(), al.setZero();
     const Vector3<double> g = -model.gravity_W;
-    a = v3::rotateT<S>(R, g);
+    a = jointRotateT<K, kAligned, S>(R, g);
   } else {
     const S* Vp = data.v[j.parent].data();
     const S* Ap = data.a_g[j.parent].data();
     const Vector3<S> pw = v3::cross<S>(X.p, Vp + 3), pal = v3::cross<S>(X.p, Ap + 3);
     Vector3<S> vo, ao;
     for (int r = 0; r < 3; ++r) vo[r] = Vp[r] - pw[r], ao[r] = Ap[r] - pal[r];
-    w = v3::rotateT<S>(R, Vp + 3);
-    v = v3::rotateT<S>(R, vo);
-    al = v3::rotateT<S>(R, Ap + 3);
-    a = v3::rotateT<S>(R, ao);
+    w = jointRotateT<K, kAligned, S>(R, Vp + 3);
+    v = jointRotateT<K, kAligned, S>(R, vo);
+    al = jointRotateT<K, kAligned, S>(R, Ap + 3);
+    a = jointRotateT<K, kAligned, S>(R, ao);
   }
   const S& yd = data.yd[i];
   const S& ydd = data.ydd[i];
@@ -117,6 +117,15 @@ HDMM_ALWAYS_INLINE void forwardBody(const Model& model, Data<S>& data, int i, co
   }
 }
 
+// out += X.actForce(F) = [R f; R n + p × R f], R of joint kind K.
+template <int K, bool kAligned, class S>
+HDMM_ALWAYS_INLINE void addActForce(const SE3<S>& X, const Vector6<S>& F, Vector6<S>& out) {
+  const Vector3<S> f = jointRotate<K, kAligned, S>(X.R, F.data());
+  const Vector3<S> n = jointRotate<K, kAligned, S>(X.R, F.data() + 3);
+  const Vector3<S> pf = v3::cross<S>(X.p, f);
+  for (int r = 0; r < 3; ++r) out[r] += f[r], out[r + 3] += n[r] + pf[r];
+}
+
 // Both passes in local frames, from data.y, yd, ydd: no world poses. Body 0 is the world, so
 // gravity enters as its acceleration a_0 = [-g; 0] and reaches body i through the X_{parent,i}.
 template <bool kTrig, class S>
@@ -125,13 +134,15 @@ void rneaPasses(const Model& model, Data<S>& data, const S& payload_kg) {
   data.a_g[0].setZero();
   for (int r = 0; r < 3; ++r) data.a_g[0][r] = S(-model.gravity_W[r]);
   for (int i = 1; i < model.nbodies(); ++i)
-    withScrewKind(data.screw_kind[i],
-                  [&](auto K) { forwardBody<K(), kTrig>(model, data, i, payload_kg); });
+    withJointKind(data.screw_kind[i], data.axis_aligned[i], [&](auto K, auto aligned) {
+      forwardBody<K(), aligned(), kTrig>(model, data, i, payload_kg);
+    });
   for (int i = model.nbodies() - 1; i > 0; --i) {
     const Joint& j = model.joints[i];
-    const int k = data.screw_kind[i];
-    data.tau[i] = k >= 0 ? data.f[i][k] : jointForce<-1>(j.screw, data.f[i]);
-    if (j.parent > 0) data.f[j.parent] += data.liMi[i].actForce(data.f[i]);
+    withJointKind(data.screw_kind[i], data.axis_aligned[i], [&](auto K, auto aligned) {
+      data.tau[i] = jointForce<K()>(j.screw, data.f[i]);
+      if (j.parent > 0) addActForce<K(), aligned()>(data.liMi[i], data.f[i], data.f[j.parent]);
+    });
   }
 }
 
@@ -160,9 +171,12 @@ void payloadDualPasses(const Model& model, Data<Dual>& data, const Dual& payload
     data.tau[i] = Dual(p.tau[i], Eigen::Matrix<double, 1, 1>::Zero());
   for (int i = tcp_body; i > 0; i = model.joints[i].parent) {
     const Joint& j = model.joints[i];
-    const int k = p.screw_kind[i];
-    data.tau[i].derivatives()[0] = k >= 0 ? df[k] : jointForce<-1>(j.screw, df);
-    df = p.liMi[i].actForce(df);
+    withJointKind(p.screw_kind[i], p.axis_aligned[i], [&](auto K, auto aligned) {
+      data.tau[i].derivatives()[0] = jointForce<K()>(j.screw, df);
+      Vector6<double> parent = Vector6<double>::Zero();
+      addActForce<K(), aligned()>(p.liMi[i], df, parent);
+      df = parent;
+    });
   }
   const Eigen::Matrix<double, 1, 1> zero = Eigen::Matrix<double, 1, 1>::Zero();
   for (int i = 1; i < model.nbodies(); ++i) {

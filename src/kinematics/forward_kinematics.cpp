@@ -11,11 +11,12 @@ namespace {
 template <bool kTrig, class S>
 void placeBody(const Model& model, Data<S>& data, int i) {
   const Joint& j = model.joints[i];
-  const SE3<S> X =
-      kTrig ? jointTransform<S>(j, data.screw_kind[i], data.y[i], &data.cos_y[i], &data.sin_y[i])
-            : jointTransform<S>(j, data.screw_kind[i], data.y[i]);
-  data.liMi[i] = X;
-  data.oMi[i] = data.oMi[j.parent] * X;
+  withJointKind(data.screw_kind[i], data.axis_aligned[i], [&](auto K, auto aligned) {
+    const SE3<S>& X = data.liMi[i] =
+        kTrig ? jointTransform<K()>(j, data.y[i], &data.cos_y[i], &data.sin_y[i])
+              : jointTransform<K()>(j, data.y[i]);
+    data.oMi[i] = composeJoint<K(), aligned()>(data.oMi[j.parent], X);
+  });
 }
 
 template <bool kTrig, class S>

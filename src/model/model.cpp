@@ -34,7 +34,10 @@ Data<S>::Data(const Model& model) {
   const std::size_t n = static_cast<std::size_t>(model.nbodies());
   for (auto* vec : {&y, &yd, &ydd, &dy, &ddy, &sin_y, &tau}) vec->assign(n, S(0));
   cos_y.assign(n, S(1));
-  for (const Joint& j : model.joints) screw_kind.push_back(unitScrewIndex(j.screw));
+  for (const Joint& j : model.joints) {
+    screw_kind.push_back(unitScrewIndex(j.screw));
+    axis_aligned.push_back(axisAligned(j, screw_kind.back()));
+  }
   liMi.assign(n, SE3<S>::Identity());
   oMi.assign(n, SE3<S>::Identity());
   v.assign(n, Vector6<S>::Zero());

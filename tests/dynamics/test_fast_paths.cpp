@@ -3,7 +3,8 @@
 // RNEA (gravity through X_{W,i}, 6x6 inertias), rnea<Dual> with derivative-free kinematics against
 // the all-Dual recursion, and the TCP Jacobian derivative against the 6x6 dAd recursion of the
 // paper (Algorithm 1, line 18), and the RNEA on the CLIK sample's loop closure against rnea<Dual>
-// closing the loops itself. Same physics, other rounding: tolerance 1e-12 relative.
+// closing the loops itself, and the axis-aligned joint transforms against the general 3x3 ones.
+// Same physics, other rounding: tolerance 1e-12 relative.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -146,6 +147,37 @@ TEST(FastPaths, RneaOnTheStepperLoopClosureEqualsRnea) {
           {worst, relDiff(f.value(), g.value()), relDiff(f.derivatives()[0], g.derivatives()[0])});
     }
     for (int k = 0; k < 20; ++k) stepper.advance();  // about 6 s of the spiral in all
+  }
+  EXPECT_LT(worst, kTol);
+}
+
+// Data::axis_aligned selects transforms that skip R's exact zeros and ones; cleared, the same
+// Data runs the general 3x3 products. The reference machine's revolutes turn about z with
+// placements about z, and its rods slide without placement rotation: all but the telescope.
+TEST(FastPaths, AxisAlignedTransformsEqualTheGeneralOnes) {
+  const Model model = test::referenceModel();
+  Data<double> fast(model), general(model);
+  EXPECT_EQ(std::count(fast.axis_aligned.begin() + 1, fast.axis_aligned.end(), 1),
+            model.nbodies() - 2);
+  std::fill(general.axis_aligned.begin(), general.axis_aligned.end(), 0);
+  std::mt19937 rng(29);
+  double worst = 0;
+  for (int n = 0; n < kSamples; ++n) {
+    const VectorA<double> q = test::randomStrokes(model, rng);
+    const VectorA<double> qd = test::randomVector(3, rng, 0.3);
+    const VectorA<double> qdd = test::randomVector(3, rng, 2.0);
+    for (Data<double>* d : {&fast, &general}) {
+      rnea(model, *d, q, qd, qdd, 150.0);
+      forwardKinematics(model, *d, q, qd);
+      tcpJacobian(model, *d, qd);
+    }
+    for (int i = 1; i < model.nbodies(); ++i) {
+      worst = std::max(worst, relDiff(fast.tau[i], general.tau[i]));
+      worst = std::max(worst, (fast.oMi[i].R - general.oMi[i].R).cwiseAbs().maxCoeff());
+      worst = std::max(worst, (fast.oMi[i].p - general.oMi[i].p).cwiseAbs().maxCoeff());
+    }
+    worst = std::max({worst, (fast.J - general.J).norm() / general.J.norm(),
+                      (fast.Jdot - general.Jdot).norm() / std::max(general.Jdot.norm(), 1.0)});
   }
   EXPECT_LT(worst, kTol);
 }

@@ -20,7 +20,8 @@ struct Data {
   bool loops_closed = true;     // false when a stroke makes an actuator triangle impossible
   int open_loop_actuator = -1;
 
-  std::vector<int> screw_kind;  // unitScrewIndex of each joint's screw (constant per model)
+  std::vector<int> screw_kind;     // unitScrewIndex of each joint's screw (constant per model)
+  std::vector<char> axis_aligned;  // axisAligned of each joint (constant per model)
 
   std::vector<SE3<S>> liMi;     // X_{parent(i), i}
   std::vector<SE3<S>> oMi;      // X_{W, i} (forwardKinematics; RNEA needs no world poses)

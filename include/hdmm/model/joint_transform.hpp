@@ -12,6 +12,7 @@
 #include "hdmm/model/model.hpp"
 #include "hdmm/spatial/exp.hpp"
 #include "hdmm/spatial/sincos.hpp"
+#include "hdmm/spatial/vec3.hpp"
 
 namespace hdmm {
 
@@ -49,6 +50,85 @@ decltype(auto) withScrewKind(int k, F&& f) {
   }
 }
 
+// A unit-screw joint whose placement keeps its axis: a revolute about e_k whose placement
+// rotation is a rotation about e_k too (R = Rot_k(phi + y): e_k's row and column of R exactly
+// [0 0 1] in some order), or a prismatic without placement rotation (R = I). Most machine joints
+// are built so; their transforms then skip the products with R's exact zeros and ones.
+inline bool axisAligned(const Joint& joint, int k) {
+  const Matrix3<double>& P = joint.placement.R;
+  if (k >= 3) {
+    const int ax = k - 3;
+    for (int i = 0; i < 3; ++i)
+      if (P(ax, i) != (i == ax ? 1.0 : 0.0) || P(i, ax) != (i == ax ? 1.0 : 0.0)) return false;
+    return true;
+  }
+  return k >= 0 && P == Matrix3<double>::Identity();
+}
+
+// R^T x for the R of joint kind K, axis-aligned or not.
+template <int K, bool kAligned, class S, class M, class X>
+HDMM_ALWAYS_INLINE Vector3<S> jointRotateT(const M& R, const X& x) {
+  if constexpr (kAligned && K >= 3) {
+    constexpr int ax = K - 3, a = (ax + 1) % 3, b = (ax + 2) % 3;
+    Vector3<S> out;
+    out[ax] = x[ax];
+    out[a] = R(a, a) * x[a] + R(b, a) * x[b];
+    out[b] = R(a, b) * x[a] + R(b, b) * x[b];
+    return out;
+  } else if constexpr (kAligned && K >= 0) {
+    return Vector3<S>(x[0], x[1], x[2]);
+  } else {
+    return v3::rotateT<S>(R, x);
+  }
+}
+
+// R x, the same way.
+template <int K, bool kAligned, class S, class M, class X>
+HDMM_ALWAYS_INLINE Vector3<S> jointRotate(const M& R, const X& x) {
+  if constexpr (kAligned && K >= 3) {
+    constexpr int ax = K - 3, a = (ax + 1) % 3, b = (ax + 2) % 3;
+    Vector3<S> out;
+    out[ax] = x[ax];
+    out[a] = R(a, a) * x[a] + R(a, b) * x[b];
+    out[b] = R(b, a) * x[a] + R(b, b) * x[b];
+    return out;
+  } else if constexpr (kAligned && K >= 0) {
+    return Vector3<S>(x[0], x[1], x[2]);
+  } else {
+    return v3::rotate<S>(R, x);
+  }
+}
+
+// A * X for X the transform of a joint of kind K, axis-aligned or not.
+template <int K, bool kAligned, class S>
+HDMM_ALWAYS_INLINE SE3<S> composeJoint(const SE3<S>& A, const SE3<S>& X) {
+  if constexpr (!kAligned || K < 0) {
+    return A * X;
+  } else {
+    SE3<S> out;
+    const Vector3<S> Ap = v3::rotate<S>(A.R, X.p);
+    for (int r = 0; r < 3; ++r) out.p[r] = Ap[r] + A.p[r];
+    if constexpr (K < 3) {
+      out.R = A.R;
+    } else {
+      constexpr int ax = K - 3, a = (ax + 1) % 3, b = (ax + 2) % 3;
+      for (int r = 0; r < 3; ++r) {
+        out.R(r, ax) = A.R(r, ax);
+        out.R(r, a) = A.R(r, a) * X.R(a, a) + A.R(r, b) * X.R(b, a);
+        out.R(r, b) = A.R(r, a) * X.R(a, b) + A.R(r, b) * X.R(b, b);
+      }
+    }
+    return out;
+  }
+}
+
+// Calls f(K, std::bool_constant<aligned>) (axisAligned, cached in Data::axis_aligned).
+template <class F>
+decltype(auto) withJointKind(int k, bool aligned, F&& f) {
+  return withScrewKind(
+      k, [&](auto K) { return aligned ? f(K, std::true_type{}) : f(K, std::false_type{}); });
+}
+
 // R = R_p Rot_ax(y) from c = cos y, s = sin y: two columns of R_p rotated, no 3x3 product.
 template <class S>
 HDMM_ALWAYS_INLINE void setRevolute(const Joint& joint, int ax, const S& c, const S& s, SE3<S>& X) {
@@ -75,7 +155,8 @@ HDMM_ALWAYS_INLINE void setPrismatic(const Joint& joint, int k, const S& y, SE3<
 // K = unitScrewIndex(joint.screw). With c, s given (cos y and sin y, known to the loop closure
 // from its triangle), a revolute takes no sin or cos.
 template <int K, class S>
-SE3<S> jointTransform(const Joint& joint, const S& y, const S* c = nullptr, const S* s = nullptr) {
+HDMM_ALWAYS_INLINE SE3<S> jointTransform(const Joint& joint, const S& y, const S* c = nullptr,
+                                         const S* s = nullptr) {
   SE3<S> X;
   if constexpr (K >= 3) {
     if (c) {
