@@ -164,8 +164,10 @@ void payloadDualPasses(const Model& model, Data<Dual>& data, const Dual& payload
   const Vector6<double>& A = p.a_g[tcp_body];
   const Vector6<double>& V = p.v[tcp_body];
   Vector6<double> df;
-  const Vector3<double> a = A.head<3>(), al = A.tail<3>(), v = V.head<3>(), w = V.tail<3>();
-  unitPointWrench<double>(payloadCentre(model), a, al, v, w, df);
+  {
+    const Vector3<double> a = A.head<3>(), al = A.tail<3>(), v = V.head<3>(), w = V.tail<3>();
+    unitPointWrench<double>(payloadCentre(model), a, al, v, w, df);
+  }
   df *= payload_kg.derivatives()[0];
   for (int i = 1; i < model.nbodies(); ++i)
     data.tau[i] = Dual(p.tau[i], Eigen::Matrix<double, 1, 1>::Zero());
@@ -188,7 +190,16 @@ void payloadDualPasses(const Model& model, Data<Dual>& data, const Dual& payload
   }
   data.loops_closed = p.loops_closed;
   data.open_loop_actuator = p.open_loop_actuator;
-  projectToActuators(model, data);
+  // projectToActuators on the Duals, in double: dy carries no derivative.
+  VectorA<double> f0 = VectorA<double>::Zero(model.nq()), f1 = f0;
+  for (int j = 1; j < model.nbodies(); ++j) {
+    const int a = model.joints[j].actuator;
+    f0[a] += p.dy[j] * data.tau[j].value();
+    f1[a] += p.dy[j] * data.tau[j].derivatives()[0];
+  }
+  data.actuator_force.resize(model.nq());
+  for (int a = 0; a < model.nq(); ++a)
+    data.actuator_force[a] = Dual(f0[a], Eigen::Matrix<double, 1, 1>(f1[a]));
 }
 
 }  // namespace
