@@ -67,17 +67,17 @@ HDMM_ALWAYS_INLINE void forwardBody(const Model& model, Data<S>& data, int i, co
   if (j.parent == 0) {  // the base is at rest, its acceleration -g: three products of zero
     w.setZero(), v.setZero(), al.setZero();
     const Vector3<double> g = -model.gravity_W;
-    a = jointRotateT<K, kAligned, S>(R, g);
+    a = jointRotate<K, kAligned, true, S>(R, g);
   } else {
     const S* Vp = data.v[j.parent].data();
     const S* Ap = data.a_g[j.parent].data();
     const Vector3<S> pw = v3::cross<S>(X.p, Vp + 3), pal = v3::cross<S>(X.p, Ap + 3);
     Vector3<S> vo, ao;
     for (int r = 0; r < 3; ++r) vo[r] = Vp[r] - pw[r], ao[r] = Ap[r] - pal[r];
-    w = jointRotateT<K, kAligned, S>(R, Vp + 3);
-    v = jointRotateT<K, kAligned, S>(R, vo);
-    al = jointRotateT<K, kAligned, S>(R, Ap + 3);
-    a = jointRotateT<K, kAligned, S>(R, ao);
+    w = jointRotate<K, kAligned, true, S>(R, Vp + 3);
+    v = jointRotate<K, kAligned, true, S>(R, vo);
+    al = jointRotate<K, kAligned, true, S>(R, Ap + 3);
+    a = jointRotate<K, kAligned, true, S>(R, ao);
   }
   const S& yd = data.yd[i];
   const S& ydd = data.ydd[i];
@@ -120,8 +120,8 @@ HDMM_ALWAYS_INLINE void forwardBody(const Model& model, Data<S>& data, int i, co
 // out += X.actForce(F) = [R f; R n + p × R f], R of joint kind K.
 template <int K, bool kAligned, class S>
 HDMM_ALWAYS_INLINE void addActForce(const SE3<S>& X, const Vector6<S>& F, Vector6<S>& out) {
-  const Vector3<S> f = jointRotate<K, kAligned, S>(X.R, F.data());
-  const Vector3<S> n = jointRotate<K, kAligned, S>(X.R, F.data() + 3);
+  const Vector3<S> f = jointRotate<K, kAligned, false, S>(X.R, F.data());
+  const Vector3<S> n = jointRotate<K, kAligned, false, S>(X.R, F.data() + 3);
   const Vector3<S> pf = v3::cross<S>(X.p, f);
   for (int r = 0; r < 3; ++r) out[r] += f[r], out[r + 3] += n[r] + pf[r];
 }

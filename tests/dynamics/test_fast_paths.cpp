@@ -26,6 +26,16 @@ constexpr int kSamples = 300;
 
 double relDiff(double a, double b) { return std::abs(a - b) / std::max(std::abs(b), 1.0); }
 
+// Strokes within the joint limits, rates and accelerations of the sizes the spiral reaches.
+struct State {
+  VectorA<double> q, qd, qdd;
+};
+State randomState(const Model& model, std::mt19937& rng) {
+  State s{test::randomStrokes(model, rng), test::randomVector(3, rng, 0.3), {}};
+  s.qdd = test::randomVector(3, rng, 2.0);
+  return s;
+}
+
 // The previous treeRnea: world poses from forwardKinematics, gravity as a_i - X_{W,i}^-1 g,
 // wrenches from the 6x6 inertia matrix.
 std::vector<double> worldFrameRnea(const Model& model, Data<double>& data, const VectorA<double>& q,
@@ -58,9 +68,7 @@ TEST(FastPaths, BodyFrameRneaEqualsWorldFrameRnea) {
   std::mt19937 rng(17);
   double worst = 0;
   for (int n = 0; n < kSamples; ++n) {
-    const VectorA<double> q = test::randomStrokes(model, rng);
-    const VectorA<double> qd = test::randomVector(3, rng, 0.3);
-    const VectorA<double> qdd = test::randomVector(3, rng, 2.0);
+    const auto [q, qd, qdd] = randomState(model, rng);
     rnea(model, data, q, qd, qdd, 150.0);
     const std::vector<double> tau = worldFrameRnea(model, ref, q, qd, qdd, 150.0);
     for (int i = 1; i < model.nbodies(); ++i) worst = std::max(worst, relDiff(data.tau[i], tau[i]));
@@ -163,9 +171,7 @@ TEST(FastPaths, AxisAlignedTransformsEqualTheGeneralOnes) {
   std::mt19937 rng(29);
   double worst = 0;
   for (int n = 0; n < kSamples; ++n) {
-    const VectorA<double> q = test::randomStrokes(model, rng);
-    const VectorA<double> qd = test::randomVector(3, rng, 0.3);
-    const VectorA<double> qdd = test::randomVector(3, rng, 2.0);
+    const auto [q, qd, qdd] = randomState(model, rng);
     for (Data<double>* d : {&fast, &general}) {
       rnea(model, *d, q, qd, qdd, 150.0);
       forwardKinematics(model, *d, q, qd);

@@ -65,35 +65,21 @@ inline bool axisAligned(const Joint& joint, int k) {
   return k >= 0 && P == Matrix3<double>::Identity();
 }
 
-// R^T x for the R of joint kind K, axis-aligned or not.
-template <int K, bool kAligned, class S, class M, class X>
-HDMM_ALWAYS_INLINE Vector3<S> jointRotateT(const M& R, const X& x) {
-  if constexpr (kAligned && K >= 3) {
-    constexpr int ax = K - 3, a = (ax + 1) % 3, b = (ax + 2) % 3;
-    Vector3<S> out;
-    out[ax] = x[ax];
-    out[a] = R(a, a) * x[a] + R(b, a) * x[b];
-    out[b] = R(a, b) * x[a] + R(b, b) * x[b];
-    return out;
-  } else if constexpr (kAligned && K >= 0) {
-    return Vector3<S>(x[0], x[1], x[2]);
-  } else {
-    return v3::rotateT<S>(R, x);
-  }
-}
-
-// R x, the same way.
-template <int K, bool kAligned, class S, class M, class X>
+// R x, or R^T x with kTranspose, for the R of joint kind K, axis-aligned or not.
+template <int K, bool kAligned, bool kTranspose, class S, class M, class X>
 HDMM_ALWAYS_INLINE Vector3<S> jointRotate(const M& R, const X& x) {
   if constexpr (kAligned && K >= 3) {
     constexpr int ax = K - 3, a = (ax + 1) % 3, b = (ax + 2) % 3;
+    const auto at = [&](int r, int c) { return kTranspose ? R(c, r) : R(r, c); };
     Vector3<S> out;
     out[ax] = x[ax];
-    out[a] = R(a, a) * x[a] + R(a, b) * x[b];
-    out[b] = R(b, a) * x[a] + R(b, b) * x[b];
+    out[a] = at(a, a) * x[a] + at(a, b) * x[b];
+    out[b] = at(b, a) * x[a] + at(b, b) * x[b];
     return out;
   } else if constexpr (kAligned && K >= 0) {
     return Vector3<S>(x[0], x[1], x[2]);
+  } else if constexpr (kTranspose) {
+    return v3::rotateT<S>(R, x);
   } else {
     return v3::rotate<S>(R, x);
   }
@@ -174,30 +160,11 @@ HDMM_ALWAYS_INLINE SE3<S> jointTransform(const Joint& joint, const S& y, const S
   return X;
 }
 
-// The same with the kind k found at run time (straight-line code: a dispatch through
-// withScrewKind would return X through memory and stall the loads that follow).
-template <class S>
-HDMM_ALWAYS_INLINE SE3<S> jointTransform(const Joint& joint, int k, const S& y,
-                                         const S* c = nullptr, const S* s = nullptr) {
-  if (k < 0) return jointTransform<-1, S>(joint, y);
-  SE3<S> X;
-  if (k >= 3) {
-    if (c) {
-      setRevolute(joint, k - 3, *c, *s, X);
-    } else {
-      S cy, sy;
-      sinCos(y, sy, cy);
-      setRevolute(joint, k - 3, cy, sy, X);
-    }
-  } else {
-    setPrismatic(joint, k, y, X);
-  }
-  return X;
-}
-
+// The same with the kind found at run time.
 template <class S>
 SE3<S> jointTransform(const Joint& joint, const S& y) {
-  return jointTransform<S>(joint, unitScrewIndex(joint.screw), y);
+  return withScrewKind(unitScrewIndex(joint.screw),
+                       [&](auto K) { return jointTransform<K()>(joint, y); });
 }
 
 // out += S y (a twist or acceleration in the joint's frame).
