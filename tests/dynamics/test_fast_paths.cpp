@@ -2,13 +2,17 @@
 // actuator bodies (a branching tree of 7 bodies): the RNEA in body frames against the world-frame
 // RNEA (gravity through X_{W,i}, 6x6 inertias), rnea<Dual> with derivative-free kinematics against
 // the all-Dual recursion, and the TCP Jacobian derivative against the 6x6 dAd recursion of the
-// paper (Algorithm 1, line 18). Same physics, other rounding: tolerance 1e-12 relative.
+// paper (Algorithm 1, line 18), and the RNEA on the CLIK sample's loop closure against rnea<Dual>
+// closing the loops itself, and the axis-aligned joint transforms against the general 3x3 ones.
+// Same physics, other rounding: tolerance 1e-12 relative.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 
 #include "hdmm/dynamics/rnea.hpp"
+#include "hdmm/io/trajectory_config.hpp"
 #include "hdmm/kinematics/forward_kinematics.hpp"
+#include "hdmm/kinematics/inverse_differential_kinematics.hpp"
 #include "hdmm/kinematics/jacobian.hpp"
 #include "hdmm/model/loop_closure.hpp"
 #include "hdmm/spatial/twist.hpp"
@@ -21,6 +25,16 @@ constexpr double kTol = 1e-12;
 constexpr int kSamples = 300;
 
 double relDiff(double a, double b) { return std::abs(a - b) / std::max(std::abs(b), 1.0); }
+
+// Strokes within the joint limits, rates and accelerations of the sizes the spiral reaches.
+struct State {
+  VectorA<double> q, qd, qdd;
+};
+State randomState(const Model& model, std::mt19937& rng) {
+  State s{test::randomStrokes(model, rng), test::randomVector(3, rng, 0.3), {}};
+  s.qdd = test::randomVector(3, rng, 2.0);
+  return s;
+}
 
 // The previous treeRnea: world poses from forwardKinematics, gravity as a_i - X_{W,i}^-1 g,
 // wrenches from the 6x6 inertia matrix.
@@ -54,9 +68,7 @@ TEST(FastPaths, BodyFrameRneaEqualsWorldFrameRnea) {
   std::mt19937 rng(17);
   double worst = 0;
   for (int n = 0; n < kSamples; ++n) {
-    const VectorA<double> q = test::randomStrokes(model, rng);
-    const VectorA<double> qd = test::randomVector(3, rng, 0.3);
-    const VectorA<double> qdd = test::randomVector(3, rng, 2.0);
+    const auto [q, qd, qdd] = randomState(model, rng);
     rnea(model, data, q, qd, qdd, 150.0);
     const std::vector<double> tau = worldFrameRnea(model, ref, q, qd, qdd, 150.0);
     for (int i = 1; i < model.nbodies(); ++i) worst = std::max(worst, relDiff(data.tau[i], tau[i]));
@@ -113,6 +125,65 @@ TEST(FastPaths, JacobianDerivativeEqualsSixBySixRecursion) {
     }
     worst = std::max({worst, (data.Js - Js).norm() / Js.norm(),
                       (data.Jsdot - Jsdot).norm() / std::max(Jsdot.norm(), 1.0)});
+  }
+  EXPECT_LT(worst, kTol);
+}
+
+// The pipeline's RNEA reuses the loops IkStepper::sample closed at (q, qd), including the barrel
+// joints' (all loops), and the RK4 stages between samples must not leave stale values behind.
+TEST(FastPaths, RneaOnTheStepperLoopClosureEqualsRnea) {
+  const Model model = test::referenceModel();
+  const auto root = io::YamlReader::fromFile(test::referenceConfigPath());
+  const auto trajectory = io::loadTrajectory(root.child("trajectory"));
+  const IkOptions options = io::loadIkOptions(root, model);
+  IkStepper stepper(model, *trajectory, options);
+  ASSERT_TRUE(stepper.start());
+  Data<Dual> fast(model), ref(model);
+  const Dual payload(80.0, Eigen::Matrix<double, 1, 1>(1.0));
+  IkResult res;
+  IkSample s;
+  double worst = 0;
+  for (int n = 0; n < kSamples; ++n) {
+    ASSERT_EQ(stepper.sample(s, res), IkStatus::Ok);
+    rneaOnClosedLoops(model, fast, stepper.data(), s.qd_m_s, s.qdd_m_s2, payload);
+    rnea<Dual>(model, ref, s.q_m.cast<Dual>(), s.qd_m_s.cast<Dual>(), s.qdd_m_s2.cast<Dual>(),
+               payload);
+    for (int a = 0; a < model.nq(); ++a) {
+      const Dual& f = fast.actuator_force[a];
+      const Dual& g = ref.actuator_force[a];
+      worst = std::max(
+          {worst, relDiff(f.value(), g.value()), relDiff(f.derivatives()[0], g.derivatives()[0])});
+    }
+    for (int k = 0; k < 20; ++k) stepper.advance();  // about 6 s of the spiral in all
+  }
+  EXPECT_LT(worst, kTol);
+}
+
+// Data::axis_aligned selects transforms that skip R's exact zeros and ones; cleared, the same
+// Data runs the general 3x3 products. The reference machine's revolutes turn about z with
+// placements about z, and its rods slide without placement rotation: all but the telescope.
+TEST(FastPaths, AxisAlignedTransformsEqualTheGeneralOnes) {
+  const Model model = test::referenceModel();
+  Data<double> fast(model), general(model);
+  EXPECT_EQ(std::count(fast.axis_aligned.begin() + 1, fast.axis_aligned.end(), 1),
+            model.nbodies() - 2);
+  std::fill(general.axis_aligned.begin(), general.axis_aligned.end(), 0);
+  std::mt19937 rng(29);
+  double worst = 0;
+  for (int n = 0; n < kSamples; ++n) {
+    const auto [q, qd, qdd] = randomState(model, rng);
+    for (Data<double>* d : {&fast, &general}) {
+      rnea(model, *d, q, qd, qdd, 150.0);
+      forwardKinematics(model, *d, q, qd);
+      tcpJacobian(model, *d, qd);
+    }
+    for (int i = 1; i < model.nbodies(); ++i) {
+      worst = std::max(worst, relDiff(fast.tau[i], general.tau[i]));
+      worst = std::max(worst, (fast.oMi[i].R - general.oMi[i].R).cwiseAbs().maxCoeff());
+      worst = std::max(worst, (fast.oMi[i].p - general.oMi[i].p).cwiseAbs().maxCoeff());
+    }
+    worst = std::max({worst, (fast.J - general.J).norm() / general.J.norm(),
+                      (fast.Jdot - general.Jdot).norm() / std::max(general.Jdot.norm(), 1.0)});
   }
   EXPECT_LT(worst, kTol);
 }

@@ -11,6 +11,8 @@
 
 #include "hdmm/model/model.hpp"
 #include "hdmm/spatial/exp.hpp"
+#include "hdmm/spatial/sincos.hpp"
+#include "hdmm/spatial/vec3.hpp"
 
 namespace hdmm {
 
@@ -48,60 +50,121 @@ decltype(auto) withScrewKind(int k, F&& f) {
   }
 }
 
-// K = unitScrewIndex(joint.screw).
-template <int K, class S>
-SE3<S> jointTransform(const Joint& joint, const S& y) {
+// A unit-screw joint whose placement keeps its axis: a revolute about e_k whose placement
+// rotation is a rotation about e_k too (R = Rot_k(phi + y): e_k's row and column of R exactly
+// [0 0 1] in some order), or a prismatic without placement rotation (R = I). Most machine joints
+// are built so; their transforms then skip the products with R's exact zeros and ones.
+inline bool axisAligned(const Joint& joint, int k) {
   const Matrix3<double>& P = joint.placement.R;
+  if (k >= 3) {
+    const int ax = k - 3;
+    for (int i = 0; i < 3; ++i)
+      if (P(ax, i) != (i == ax ? 1.0 : 0.0) || P(i, ax) != (i == ax ? 1.0 : 0.0)) return false;
+    return true;
+  }
+  return k >= 0 && P == Matrix3<double>::Identity();
+}
+
+// R x, or R^T x with kTranspose, for the R of joint kind K, axis-aligned or not.
+template <int K, bool kAligned, bool kTranspose, class S, class M, class X>
+HDMM_ALWAYS_INLINE Vector3<S> jointRotate(const M& R, const X& x) {
+  if constexpr (kAligned && K >= 3) {
+    constexpr int ax = K - 3, a = (ax + 1) % 3, b = (ax + 2) % 3;
+    const auto at = [&](int r, int c) { return kTranspose ? R(c, r) : R(r, c); };
+    Vector3<S> out;
+    out[ax] = x[ax];
+    out[a] = at(a, a) * x[a] + at(a, b) * x[b];
+    out[b] = at(b, a) * x[a] + at(b, b) * x[b];
+    return out;
+  } else if constexpr (kAligned && K >= 0) {
+    return Vector3<S>(x[0], x[1], x[2]);
+  } else if constexpr (kTranspose) {
+    return v3::rotateT<S>(R, x);
+  } else {
+    return v3::rotate<S>(R, x);
+  }
+}
+
+// A * X for X the transform of a joint of kind K, axis-aligned or not.
+template <int K, bool kAligned, class S>
+HDMM_ALWAYS_INLINE SE3<S> composeJoint(const SE3<S>& A, const SE3<S>& X) {
+  if constexpr (!kAligned || K < 0) {
+    return A * X;
+  } else {
+    SE3<S> out;
+    const Vector3<S> Ap = v3::rotate<S>(A.R, X.p);
+    for (int r = 0; r < 3; ++r) out.p[r] = Ap[r] + A.p[r];
+    if constexpr (K < 3) {
+      out.R = A.R;
+    } else {
+      constexpr int ax = K - 3, a = (ax + 1) % 3, b = (ax + 2) % 3;
+      for (int r = 0; r < 3; ++r) {
+        out.R(r, ax) = A.R(r, ax);
+        out.R(r, a) = A.R(r, a) * X.R(a, a) + A.R(r, b) * X.R(b, a);
+        out.R(r, b) = A.R(r, a) * X.R(a, b) + A.R(r, b) * X.R(b, b);
+      }
+    }
+    return out;
+  }
+}
+
+// Calls f(K, std::bool_constant<aligned>) (axisAligned, cached in Data::axis_aligned).
+template <class F>
+decltype(auto) withJointKind(int k, bool aligned, F&& f) {
+  return withScrewKind(
+      k, [&](auto K) { return aligned ? f(K, std::true_type{}) : f(K, std::false_type{}); });
+}
+
+// R = R_p Rot_ax(y) from c = cos y, s = sin y: two columns of R_p rotated, no 3x3 product.
+template <class S>
+HDMM_ALWAYS_INLINE void setRevolute(const Joint& joint, int ax, const S& c, const S& s, SE3<S>& X) {
+  static constexpr int kNext[3] = {1, 2, 0};
+  const int a = kNext[ax], b = kNext[a];  // Rot: e_a -> c e_a + s e_b
+  const Matrix3<double>& P = joint.placement.R;
+  for (int r = 0; r < 3; ++r) {
+    X.R(r, ax) = S(P(r, ax));
+    X.R(r, a) = c * P(r, a) + s * P(r, b);
+    X.R(r, b) = c * P(r, b) - s * P(r, a);
+    X.p[r] = S(joint.placement.p[r]);
+  }
+}
+
+template <class S>
+HDMM_ALWAYS_INLINE void setPrismatic(const Joint& joint, int k, const S& y, SE3<S>& X) {
+  const Matrix3<double>& P = joint.placement.R;
+  for (int r = 0; r < 3; ++r) {
+    for (int col = 0; col < 3; ++col) X.R(r, col) = S(P(r, col));
+    X.p[r] = joint.placement.p[r] + P(r, k) * y;
+  }
+}
+
+// K = unitScrewIndex(joint.screw). With c, s given (cos y and sin y, known to the loop closure
+// from its triangle), a revolute takes no sin or cos.
+template <int K, class S>
+HDMM_ALWAYS_INLINE SE3<S> jointTransform(const Joint& joint, const S& y, const S* c = nullptr,
+                                         const S* s = nullptr) {
   SE3<S> X;
   if constexpr (K >= 3) {
-    using std::cos;
-    using std::sin;
-    const S c = cos(y), s = sin(y);
-    constexpr int ax = K - 3, a = (ax + 1) % 3, b = (ax + 2) % 3;  // Rot: e_a -> c e_a + s e_b
-    for (int r = 0; r < 3; ++r) {
-      X.R(r, ax) = S(P(r, ax));
-      X.R(r, a) = c * P(r, a) + s * P(r, b);
-      X.R(r, b) = c * P(r, b) - s * P(r, a);
-      X.p[r] = S(joint.placement.p[r]);
+    if (c) {
+      setRevolute(joint, K - 3, *c, *s, X);
+    } else {
+      S cy, sy;
+      sinCos(y, sy, cy);
+      setRevolute(joint, K - 3, cy, sy, X);
     }
   } else if constexpr (K >= 0) {
-    for (int r = 0; r < 3; ++r) {
-      for (int col = 0; col < 3; ++col) X.R(r, col) = S(P(r, col));
-      X.p[r] = joint.placement.p[r] + P(r, K) * y;
-    }
+    setPrismatic(joint, K, y, X);
   } else {
     X = joint.placement.cast<S>() * expJoint<S>(joint.screw, y);
   }
   return X;
 }
 
-// The same with the kind found at run time (straight-line code: a dispatch through
-// withScrewKind would return X through memory and stall the loads that follow).
+// The same with the kind found at run time.
 template <class S>
 SE3<S> jointTransform(const Joint& joint, const S& y) {
-  const int k = unitScrewIndex(joint.screw);
-  if (k < 0) return jointTransform<-1, S>(joint, y);
-  const Matrix3<double>& P = joint.placement.R;
-  SE3<S> X;
-  if (k >= 3) {
-    using std::cos;
-    using std::sin;
-    const S c = cos(y), s = sin(y);
-    static constexpr int kNext[3] = {1, 2, 0};
-    const int ax = k - 3, a = kNext[ax], b = kNext[a];  // Rot: e_a -> c e_a + s e_b
-    for (int r = 0; r < 3; ++r) {
-      X.R(r, ax) = S(P(r, ax));
-      X.R(r, a) = c * P(r, a) + s * P(r, b);
-      X.R(r, b) = c * P(r, b) - s * P(r, a);
-      X.p[r] = S(joint.placement.p[r]);
-    }
-  } else {
-    for (int r = 0; r < 3; ++r) {
-      for (int col = 0; col < 3; ++col) X.R(r, col) = S(P(r, col));
-      X.p[r] = joint.placement.p[r] + P(r, k) * y;
-    }
-  }
-  return X;
+  return withScrewKind(unitScrewIndex(joint.screw),
+                       [&](auto K) { return jointTransform<K()>(joint, y); });
 }
 
 // out += S y (a twist or acceleration in the joint's frame).
