@@ -10,8 +10,12 @@ target_compile_options(hdmm_options INTERFACE
 
 # HDMM_NATIVE: instructions for the building machine (AVX2, AVX-512, FMA where it has them),
 # which the payload lanes of the sweep use; off for a binary meant for other machines.
+# gcc 12 reports -Warray-bounds and -Wmaybe-uninitialized inside Eigen's AVX-512 packet code
+# for small fixed-capacity matrices, on paths the run-time sizes never take (the sanitizer
+# build, which is native too, checks the accesses themselves).
 if(HDMM_NATIVE)
-  target_compile_options(hdmm_options INTERFACE -march=native)
+  target_compile_options(hdmm_options INTERFACE -march=native
+    $<$<CXX_COMPILER_ID:GNU>:-Wno-array-bounds -Wno-maybe-uninitialized>)
 endif()
 
 # HDMM_SANITIZE: AddressSanitizer (with LeakSanitizer) and UndefinedBehaviorSanitizer on every
