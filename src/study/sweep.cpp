@@ -169,12 +169,14 @@ class PayloadEvaluator {
         1, static_cast<std::size_t>(std::lround(1.0 / (o.output_rate_hz * loads.dt_s))));
   }
 
-  // One payload streamed alone, with its time series kept.
-  PayloadOutcome evaluateWithSeries(double m) const {
+  // One payload streamed alone (Dual), with its time series kept or not.
+  PayloadOutcome evaluateAlone(double m, bool keep_series) const {
     PayloadOutcome out = start(m);
-    for (std::size_t a = 0; a < emlas_.size(); ++a) add(out, a, actuator(a, m, &out.series));
-    for (std::size_t k = 0; k < loads_.samples(); k += stride_)
-      out.series.t_s.push_back(static_cast<double>(k) * loads_.dt_s);
+    SeriesPoint* series = keep_series ? &out.series : nullptr;
+    for (std::size_t a = 0; a < emlas_.size(); ++a) add(out, a, actuator(a, m, series));
+    if (keep_series)
+      for (std::size_t k = 0; k < loads_.samples(); k += stride_)
+        out.series.t_s.push_back(static_cast<double>(k) * loads_.dt_s);
     return out;
   }
 
@@ -327,22 +329,24 @@ SweepResult runSweep(const std::vector<emla::EmlaParams>& emlas, const AffineLoa
   const PayloadEvaluator evaluator(emlas, loads, o);
   std::vector<PayloadOutcome> outcomes(n);
   // Work units in grid order: a payload whose series is kept alone, the others in runs of up
-  // to kLanes (lanes of one stream). Fixed by the grid, so the same for any thread count.
+  // to kLanes (lanes of one stream) where the lanes pay (kLanesInSweep), else alone too. Fixed
+  // by the grid, so the same for any thread count.
   struct Unit {
     std::size_t first;
     int count;
-    bool series;
+    bool alone, series;
   };
   std::vector<Unit> units;
   for (std::size_t i = 0; i < n; ++i) {
     const double m = o.payloads_kg[i];
-    if (std::find(o.series_payloads_kg.begin(), o.series_payloads_kg.end(), m) !=
-        o.series_payloads_kg.end()) {
-      units.push_back({i, 1, true});
+    const bool keep = std::find(o.series_payloads_kg.begin(), o.series_payloads_kg.end(), m) !=
+                      o.series_payloads_kg.end();
+    if (keep || !kLanesInSweep) {
+      units.push_back({i, 1, true, keep});
       continue;
     }
-    if (units.empty() || units.back().series || units.back().count == kLanes)
-      units.push_back({i, 0, false});
+    if (units.empty() || units.back().alone || units.back().count == kLanes)
+      units.push_back({i, 0, false, false});
     ++units.back().count;
   }
   std::atomic<std::size_t> next{0}, done{0};
@@ -351,8 +355,8 @@ SweepResult runSweep(const std::vector<emla::EmlaParams>& emlas, const AffineLoa
   const auto work = [&](bool report) {
     for (std::size_t u; !cancel && (u = next++) < units.size();) {
       const Unit& unit = units[u];
-      if (unit.series) {
-        outcomes[unit.first] = evaluator.evaluateWithSeries(o.payloads_kg[unit.first]);
+      if (unit.alone) {
+        outcomes[unit.first] = evaluator.evaluateAlone(o.payloads_kg[unit.first], unit.series);
       } else {
         std::array<double, kLanes> m{};  // consecutive grid payloads
         for (int l = 0; l < unit.count; ++l) m[l] = o.payloads_kg[unit.first + l];

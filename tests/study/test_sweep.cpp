@@ -105,6 +105,7 @@ void expectIdentical(const Scalars& a, const Scalars& b, const std::string& what
 // derivative, the envelope use and the map energies to 1e-12 relative; the finite-difference
 // checks, computed the same way on both, identical.
 TEST(Sweep, LanesMatchOnePayloadStreams) {
+  if (!kLanesInSweep) GTEST_SKIP() << "this build streams every payload alone (no AVX-512)";
   SweepOptions o = grid({}, 1);
   for (int i = 0; i < 2 * kLanes + 3; ++i) o.payloads_kg.push_back(11.1 * i);
   const SweepResult in_lanes = runSweep(ref().in.emlas, ref().loads, o);

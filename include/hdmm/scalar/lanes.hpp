@@ -19,6 +19,15 @@
 namespace hdmm {
 
 inline constexpr int kLanes = 8;
+// Whether the payload sweep streams its payloads in lanes: with AVX-512 (one register per
+// lane vector) they are about 8x faster than one Dual stream per payload; built for baseline
+// x86-64 (SSE2) they are slower, so the sweep streams payloads one by one there
+// (docs/performance.md).
+#if defined(__AVX512F__)
+inline constexpr bool kLanesInSweep = true;
+#else
+inline constexpr bool kLanesInSweep = false;
+#endif
 
 namespace lanes_detail {
 using Vec = double __attribute__((vector_size(kLanes * sizeof(double))));
