@@ -77,20 +77,12 @@ std::vector<Point> grid(const EmlaParams& p) {
   return out;
 }
 
-LaneDual lanes(const std::vector<Point>& pts, std::size_t first, Dual Point::*x) {
+// The quantity of(point) of points first .. first + kLanes - 1, one per lane.
+template <class Of>
+LaneDual lanes(const std::vector<Point>& pts, std::size_t first, Of of) {
   LaneDual r;
   for (int l = 0; l < kLanes; ++l) {
-    const Dual& d = pts[first + static_cast<std::size_t>(l)].*x;
-    r.value().set(l, d.value());
-    r.derivatives()(0).set(l, d.derivatives()(0));
-  }
-  return r;
-}
-
-LaneDual lanes(const std::vector<Point>& pts, std::size_t first, Dual LoadPoint<Dual>::*x) {
-  LaneDual r;
-  for (int l = 0; l < kLanes; ++l) {
-    const Dual& d = pts[first + static_cast<std::size_t>(l)].load.*x;
+    const Dual& d = of(pts[first + static_cast<std::size_t>(l)]);
     r.value().set(l, d.value());
     r.derivatives()(0).set(l, d.derivatives()(0));
   }
@@ -116,14 +108,18 @@ TEST(EmlaLanes, EveryQuantityMatchesTheDualChainPointByPoint) {
         const std::vector<Point> pts = grid(p);
         ASSERT_EQ(pts.size() % kLanes, 0u);
         for (std::size_t first = 0; first < pts.size(); first += kLanes) {
+          const auto packed = [&](Dual LoadPoint<Dual>::*x) {
+            return lanes(pts, first, [x](const Point& pt) -> const Dual& { return pt.load.*x; });
+          };
           using L = LoadPoint<Dual>;
-          const LoadPoint<LaneDual> load{
-              lanes(pts, first, &L::force_N), lanes(pts, first, &L::speed_m_s),
-              lanes(pts, first, &L::accel_m_s2), lanes(pts, first, &L::force_rate_N_s),
-              lanes(pts, first, &L::force_accel_N_s2)};
+          const LoadPoint<LaneDual> load{packed(&L::force_N), packed(&L::speed_m_s),
+                                         packed(&L::accel_m_s2), packed(&L::force_rate_N_s),
+                                         packed(&L::force_accel_N_s2)};
           EmlaSample<LaneDual> s;
           mechanicalSide(p, k, load, s);
-          electricalSide(p, o, lanes(pts, first, &Point::did), lanes(pts, first, &Point::diq), s);
+          electricalSide(
+              p, o, lanes(pts, first, [](const Point& pt) -> const Dual& { return pt.did; }),
+              lanes(pts, first, [](const Point& pt) -> const Dual& { return pt.diq; }), s);
           const std::vector<LaneDual> got = quantities(s);
           for (int l = 0; l < kLanes; ++l) {
             const Point& pt = pts[first + static_cast<std::size_t>(l)];

@@ -210,10 +210,6 @@ template <class T>
 T select(bool c, const T& a, const T& b) {
   return c ? a : b;
 }
-inline bool select(bool c, bool a, bool b) { return c ? a : b; }
-inline LaneMask select(const LaneMask& c, const LaneMask& a, const LaneMask& b) {
-  return LaneMask((c.vec() & a.vec()) | (~c.vec() & b.vec()));
-}
 
 // Sets `bit` in the lanes (or the scalar) where c holds.
 inline void setFlag(unsigned& flags, bool c, unsigned bit) {
@@ -236,17 +232,11 @@ inline void countIf(LaneInts& n, const LaneMask& c) {
 inline LaneInts operator+(const LaneInts& a, const LaneInts& b) {
   return LaneInts(a.vec() + b.vec());
 }
-inline LaneInts operator-(const LaneInts& a, const LaneInts& b) {
-  return LaneInts(a.vec() - b.vec());
-}
 inline LaneInts operator*(const LaneInts& a, const LaneInts& b) {
   return LaneInts(a.vec() * b.vec());
 }
 inline LaneMask operator<(const LaneInts& a, const LaneInts& b) {
   return LaneMask(a.vec() < b.vec());
-}
-inline LaneMask operator>(const LaneInts& a, const LaneInts& b) {
-  return LaneMask(a.vec() > b.vec());
 }
 inline LaneInts min(const LaneInts& a, const LaneInts& b) { return select(a < b, a, b); }
 inline Lanes min(const Lanes& a, const Lanes& b) { return select(a < b, a, b); }
@@ -276,6 +266,5 @@ inline Dual lane(const LaneDual& x, int i) {
   return Dual(x.value()[i], Eigen::Matrix<double, 1, 1>(x.derivatives()(0)[i]));
 }
 inline std::int64_t lane(const LaneInts& x, int i) { return x[i]; }
-inline bool lane(const LaneMask& x, int i) { return x[i]; }
 
 }  // namespace hdmm
