@@ -11,10 +11,10 @@ namespace {
 // f = I a + v ×* (I v) for I = (m, h, I_O) (spatial/inertia.hpp), on 3-vector halves:
 //   I [v; w] = [m v - h × w;  I_O w + h × v],   [v; w] ×* [f; n] = [w × f;  w × n + v × f].
 // The inertia stays in double for any S (a Dual times a double costs half a Dual product).
-template <class S>
+template <class S, class Out>
 HDMM_ALWAYS_INLINE void bodyWrench(const SpatialInertia<double>& I, const Vector3<S>& a,
                                    const Vector3<S>& al, const Vector3<S>& v, const Vector3<S>& w,
-                                   Vector6<S>& out) {
+                                   Out& out) {
   const Vector3<double>& h = I.h;
   const Vector3<S> hw = v3::cross<S>(h, w), hv = v3::cross<S>(h, v), hal = v3::cross<S>(h, al),
                    ha = v3::cross<S>(h, a), Iw = v3::rotate<S>(I.I_O, w),
@@ -34,10 +34,10 @@ HDMM_ALWAYS_INLINE void bodyWrench(const SpatialInertia<double>& I, const Vector
 // Wrench of a unit point mass at c moving with the body, f = I a + v ×* I v for
 // I = pointMass(1, c): f = a_c, n = c × a_c, with a_c = a + al × c + w × (v + w × c) the
 // classical acceleration of the point. The payload's wrench is m times it (linear in m).
-template <class S>
+template <class S, class Out>
 HDMM_ALWAYS_INLINE void unitPointWrench(const Vector3<double>& c, const Vector3<S>& a,
                                         const Vector3<S>& al, const Vector3<S>& v,
-                                        const Vector3<S>& w, Vector6<S>& out) {
+                                        const Vector3<S>& w, Out& out) {
   const Vector3<S> wc = v3::cross<S>(w, c), alc = v3::cross<S>(al, c);
   Vector3<S> vc;
   for (int r = 0; r < 3; ++r) vc[r] = v[r] + wc[r];
@@ -59,10 +59,10 @@ HDMM_ALWAYS_INLINE Vector3<double> payloadCentre(const Model& model) {
 template <int K, bool kAligned, bool kTrig, class S>
 HDMM_ALWAYS_INLINE void forwardBody(const Model& model, Data<S>& data, int i, const S& payload_kg) {
   const Joint& j = model.joints[i];
-  const SE3<S>& X = data.liMi[i] =
-      kTrig ? jointTransform<K>(j, data.y[i], &data.cos_y[i], &data.sin_y[i])
-            : jointTransform<K>(j, data.y[i]);
-  const Matrix3<S>& R = X.R;
+  const LocalPose<S> X = localJointPose<K>(j, data.y[i], kTrig ? &data.cos_y[i] : nullptr,
+                                           kTrig ? &data.sin_y[i] : nullptr);
+  X.store(data.liMi[i]);
+  const LocalPose<S>& R = X;
   Vector3<S> w, v, al, a;
   if (j.parent == 0) {  // the base is at rest, its acceleration -g: three products of zero
     w.setZero(), v.setZero(), al.setZero();
@@ -111,7 +111,7 @@ HDMM_ALWAYS_INLINE void forwardBody(const Model& model, Data<S>& data, int i, co
   }
   bodyWrench(model.inertias[i], a, al, v, w, data.f[i]);
   if (i == model.tcp().body) {
-    Vector6<S> unit;
+    S unit[6];
     unitPointWrench(payloadCentre(model), a, al, v, w, unit);
     for (int r = 0; r < 6; ++r) data.f[i][r] += payload_kg * unit[r];
   }

@@ -12,10 +12,10 @@ template <bool kTrig, class S>
 void placeBody(const Model& model, Data<S>& data, int i) {
   const Joint& j = model.joints[i];
   withJointKind(data.screw_kind[i], data.axis_aligned[i], [&](auto K, auto aligned) {
-    const SE3<S>& X = data.liMi[i] =
-        kTrig ? jointTransform<K()>(j, data.y[i], &data.cos_y[i], &data.sin_y[i])
-              : jointTransform<K()>(j, data.y[i]);
-    data.oMi[i] = composeJoint<K(), aligned()>(data.oMi[j.parent], X);
+    const LocalPose<S> X = localJointPose<K()>(j, data.y[i], kTrig ? &data.cos_y[i] : nullptr,
+                                               kTrig ? &data.sin_y[i] : nullptr);
+    composeJoint<K(), aligned()>(data.oMi[j.parent], X).store(data.oMi[i]);
+    X.store(data.liMi[i]);
   });
 }
 

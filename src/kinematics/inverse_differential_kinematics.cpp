@@ -41,26 +41,24 @@ std::pair<double, double> eigenvalueRange(const Square& G) {
 }
 
 // Damped pseudoinverse J+ = J^T (J J^T + lambda^2 I)^-1 with the damping of Maciejewski and
-// Klein: lambda^2 = lambda_max^2 (1 - (sigma_min / eps)^2) once sigma_min < eps.
+// Klein: lambda^2 = lambda_max^2 (1 - (sigma_min / eps)^2) once sigma_min < eps, taken on the
+// Gram eigenvalues sigma^2 (no square roots: the RK4 stages never ask for the condition).
 template <int T, int N>
 struct DampedPinv {
   using Z = Sizes<T, N>;
   typename Z::Pinv pinv;
-  typename Z::Square inv_gram;  // (J J^T + lambda^2 I)^-1
-  double condition = 1;
-  double sigma_min = 0;
+  typename Z::Square inv_gram;        // (J J^T + lambda^2 I)^-1
+  double gram_min = 0, gram_max = 0;  // sigma_min^2, sigma_max^2
+
+  double condition() const { return gram_min > 0 ? std::sqrt(gram_max / gram_min) : INFINITY; }
 
   void compute(const typename Z::TaskJ& J, const IkOptions& o) {
     const typename Z::Square gram = J * J.transpose();
     const auto [lo, hi] = eigenvalueRange(gram);
-    const double lmin = std::max(lo, 0.0), lmax = std::max(hi, 0.0);
-    sigma_min = std::sqrt(lmin);
-    condition = sigma_min > 0 ? std::sqrt(lmax) / sigma_min : INFINITY;
+    gram_min = std::max(lo, 0.0), gram_max = std::max(hi, 0.0);
+    const double eps2 = o.damping_threshold * o.damping_threshold;
     double lambda2 = 0;
-    if (sigma_min < o.damping_threshold) {
-      const double r = sigma_min / o.damping_threshold;
-      lambda2 = o.damping_max * o.damping_max * (1 - r * r);
-    }
+    if (gram_min < eps2) lambda2 = o.damping_max * o.damping_max * (1 - gram_min / eps2);
     typename Z::Square damped = gram;
     damped.diagonal().array() += lambda2;
     if constexpr (T == Eigen::Dynamic)
@@ -246,7 +244,7 @@ struct Stepper final : IkStepper::Impl {
     } else {
       ev.kinematics(q, qd, true);
       qdd = ev.acceleration(t, qd);
-      condition = ev.pinv().condition;
+      condition = ev.pinv().condition();
     }
     const Data<double>& d = ev.data();
     s.q_m = q;

@@ -85,27 +85,78 @@ HDMM_ALWAYS_INLINE Vector3<S> jointRotate(const M& R, const X& x) {
   }
 }
 
-// A * X for X the transform of a joint of kind K, axis-aligned or not.
-template <int K, bool kAligned, class S>
-HDMM_ALWAYS_INLINE SE3<S> composeJoint(const SE3<S>& A, const SE3<S>& X) {
-  if constexpr (!kAligned || K < 0) {
-    return A * X;
-  } else {
-    SE3<S> out;
-    const Vector3<S> Ap = v3::rotate<S>(A.R, X.p);
-    for (int r = 0; r < 3; ++r) out.p[r] = Ap[r] + A.p[r];
-    if constexpr (K < 3) {
-      out.R = A.R;
-    } else {
-      constexpr int ax = K - 3, a = (ax + 1) % 3, b = (ax + 2) % 3;
-      for (int r = 0; r < 3; ++r) {
-        out.R(r, ax) = A.R(r, ax);
-        out.R(r, a) = A.R(r, a) * X.R(a, a) + A.R(r, b) * X.R(b, a);
-        out.R(r, b) = A.R(r, a) * X.R(a, b) + A.R(r, b) * X.R(b, b);
-      }
+// A pose in local arrays, R(r, c) = R[r][c], for the hot loops: they build one, read it and
+// store it to an SE3 once. An SE3 temporary lands on the stack instead, and its mixed-width
+// stores and loads defeat store-to-load forwarding: that stall cost more than the products.
+template <class S>
+struct LocalPose {
+  S R[3][3], p[3];
+  HDMM_ALWAYS_INLINE const S& operator()(int r, int c) const { return R[r][c]; }
+  HDMM_ALWAYS_INLINE void store(SE3<S>& out) const {
+    for (int r = 0; r < 3; ++r) {
+      for (int c = 0; c < 3; ++c) out.R(r, c) = R[r][c];
+      out.p[r] = p[r];
     }
-    return out;
   }
+};
+
+// X_{parent,i}(y) of a joint of kind K; c, s = cos y, sin y of a revolute when known (else
+// null, and they are computed).
+template <int K, class S>
+HDMM_ALWAYS_INLINE LocalPose<S> localJointPose(const Joint& joint, const S& y, const S* c,
+                                               const S* s) {
+  const Matrix3<double>& P = joint.placement.R;
+  const Vector3<double>& pp = joint.placement.p;
+  LocalPose<S> X;
+  if constexpr (K >= 3) {  // R = R_p Rot_ax(y): Rot e_a -> c e_a + s e_b
+    constexpr int ax = K - 3, a = (ax + 1) % 3, b = (ax + 2) % 3;
+    S cy, sy;
+    if (c)
+      cy = *c, sy = *s;
+    else
+      sinCos(y, sy, cy);
+    for (int r = 0; r < 3; ++r) {
+      X.R[r][ax] = S(P(r, ax));
+      X.R[r][a] = cy * P(r, a) + sy * P(r, b);
+      X.R[r][b] = cy * P(r, b) - sy * P(r, a);
+      X.p[r] = S(pp[r]);
+    }
+  } else if constexpr (K >= 0) {  // p = p_p + y R_p e_k
+    for (int r = 0; r < 3; ++r) {
+      for (int col = 0; col < 3; ++col) X.R[r][col] = S(P(r, col));
+      X.p[r] = pp[r] + P(r, K) * y;
+    }
+  } else {
+    const SE3<S> G = joint.placement.cast<S>() * expJoint<S>(joint.screw, y);
+    for (int r = 0; r < 3; ++r) {
+      for (int col = 0; col < 3; ++col) X.R[r][col] = G.R(r, col);
+      X.p[r] = G.p[r];
+    }
+  }
+  return X;
+}
+
+// A X for X the transform of a joint of kind K, skipping X's exact zeros and ones when it is
+// axis-aligned.
+template <int K, bool kAligned, class S>
+HDMM_ALWAYS_INLINE LocalPose<S> composeJoint(const SE3<S>& A_, const LocalPose<S>& X) {
+  const Matrix3<S>& A = A_.R;
+  LocalPose<S> out;
+  for (int r = 0; r < 3; ++r) {
+    out.p[r] = A(r, 0) * X.p[0] + A(r, 1) * X.p[1] + A(r, 2) * X.p[2] + A_.p[r];
+    if constexpr (kAligned && K >= 3) {  // X's axis row and column are e_ax
+      constexpr int ax = K - 3, a = (ax + 1) % 3, b = (ax + 2) % 3;
+      out.R[r][ax] = A(r, ax);
+      out.R[r][a] = A(r, a) * X.R[a][a] + A(r, b) * X.R[b][a];
+      out.R[r][b] = A(r, a) * X.R[a][b] + A(r, b) * X.R[b][b];
+    } else if constexpr (kAligned && K >= 0) {  // R = I
+      for (int col = 0; col < 3; ++col) out.R[r][col] = A(r, col);
+    } else {
+      for (int col = 0; col < 3; ++col)
+        out.R[r][col] = A(r, 0) * X.R[0][col] + A(r, 1) * X.R[1][col] + A(r, 2) * X.R[2][col];
+    }
+  }
+  return out;
 }
 
 // Calls f(K, std::bool_constant<aligned>) (axisAligned, cached in Data::axis_aligned).
@@ -113,58 +164,6 @@ template <class F>
 decltype(auto) withJointKind(int k, bool aligned, F&& f) {
   return withScrewKind(
       k, [&](auto K) { return aligned ? f(K, std::true_type{}) : f(K, std::false_type{}); });
-}
-
-// R = R_p Rot_ax(y) from c = cos y, s = sin y: two columns of R_p rotated, no 3x3 product.
-template <class S>
-HDMM_ALWAYS_INLINE void setRevolute(const Joint& joint, int ax, const S& c, const S& s, SE3<S>& X) {
-  static constexpr int kNext[3] = {1, 2, 0};
-  const int a = kNext[ax], b = kNext[a];  // Rot: e_a -> c e_a + s e_b
-  const Matrix3<double>& P = joint.placement.R;
-  for (int r = 0; r < 3; ++r) {
-    X.R(r, ax) = S(P(r, ax));
-    X.R(r, a) = c * P(r, a) + s * P(r, b);
-    X.R(r, b) = c * P(r, b) - s * P(r, a);
-    X.p[r] = S(joint.placement.p[r]);
-  }
-}
-
-template <class S>
-HDMM_ALWAYS_INLINE void setPrismatic(const Joint& joint, int k, const S& y, SE3<S>& X) {
-  const Matrix3<double>& P = joint.placement.R;
-  for (int r = 0; r < 3; ++r) {
-    for (int col = 0; col < 3; ++col) X.R(r, col) = S(P(r, col));
-    X.p[r] = joint.placement.p[r] + P(r, k) * y;
-  }
-}
-
-// K = unitScrewIndex(joint.screw). With c, s given (cos y and sin y, known to the loop closure
-// from its triangle), a revolute takes no sin or cos.
-template <int K, class S>
-HDMM_ALWAYS_INLINE SE3<S> jointTransform(const Joint& joint, const S& y, const S* c = nullptr,
-                                         const S* s = nullptr) {
-  SE3<S> X;
-  if constexpr (K >= 3) {
-    if (c) {
-      setRevolute(joint, K - 3, *c, *s, X);
-    } else {
-      S cy, sy;
-      sinCos(y, sy, cy);
-      setRevolute(joint, K - 3, cy, sy, X);
-    }
-  } else if constexpr (K >= 0) {
-    setPrismatic(joint, K, y, X);
-  } else {
-    X = joint.placement.cast<S>() * expJoint<S>(joint.screw, y);
-  }
-  return X;
-}
-
-// The same with the kind found at run time.
-template <class S>
-SE3<S> jointTransform(const Joint& joint, const S& y) {
-  return withScrewKind(unitScrewIndex(joint.screw),
-                       [&](auto K) { return jointTransform<K()>(joint, y); });
 }
 
 // out += S y (a twist or acceleration in the joint's frame).
