@@ -180,14 +180,6 @@ void payloadDualPasses(const Model& model, Data<Dual>& data, const Dual& payload
       df = parent;
     });
   }
-  const Eigen::Matrix<double, 1, 1> zero = Eigen::Matrix<double, 1, 1>::Zero();
-  for (int i = 1; i < model.nbodies(); ++i) {
-    data.y[i] = Dual(p.y[i], zero);
-    data.yd[i] = Dual(p.yd[i], zero);
-    data.ydd[i] = Dual(p.ydd[i], zero);
-    data.dy[i] = Dual(p.dy[i], zero);
-    data.ddy[i] = Dual(p.ddy[i], zero);
-  }
   data.loops_closed = p.loops_closed;
   data.open_loop_actuator = p.open_loop_actuator;
   // projectToActuators on the Duals, in double: dy carries no derivative.
@@ -218,8 +210,17 @@ void rnea(const Model& model, Data<S>& data, const VectorA<S>& q, const VectorA<
       VectorA<double> qv(n), qdv(n), qddv(n);
       for (int a = 0; a < n; ++a)
         qv[a] = q[a].value(), qdv[a] = qd[a].value(), qddv[a] = qdd[a].value();
-      closeLoops(model, data.plain[0], qv, qdv, qddv);
+      Data<double>& p = data.plain[0];
+      closeLoops(model, p, qv, qdv, qddv);
       payloadDualPasses(model, data, payload_kg);
+      const Eigen::Matrix<double, 1, 1> zero = Eigen::Matrix<double, 1, 1>::Zero();
+      for (int i = 1; i < model.nbodies(); ++i) {
+        data.y[i] = Dual(p.y[i], zero);
+        data.yd[i] = Dual(p.yd[i], zero);
+        data.ydd[i] = Dual(p.ydd[i], zero);
+        data.dy[i] = Dual(p.dy[i], zero);
+        data.ddy[i] = Dual(p.ddy[i], zero);
+      }
       return;
     }
   }

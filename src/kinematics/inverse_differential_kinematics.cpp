@@ -40,25 +40,42 @@ std::pair<double, double> eigenvalueRange(const Square& G) {
   }
 }
 
+// lambda_min(G) < x for the same G: for 2x2, lambda_min = mean - r, r = sqrt(half^2 + G10^2),
+// compared without the square root.
+template <class Square>
+bool smallestEigenvalueBelow(const Square& G, double x) {
+  if constexpr (Square::RowsAtCompileTime == 2) {
+    const double m = 0.5 * (G(0, 0) + G(1, 1)) - x, half = 0.5 * (G(0, 0) - G(1, 1));
+    return m < 0 || m * m < half * half + G(1, 0) * G(1, 0);
+  } else {
+    return eigenvalueRange(G).first < x;
+  }
+}
+
 // Damped pseudoinverse J+ = J^T (J J^T + lambda^2 I)^-1 with the damping of Maciejewski and
 // Klein: lambda^2 = lambda_max^2 (1 - (sigma_min / eps)^2) once sigma_min < eps, taken on the
-// Gram eigenvalues sigma^2 (no square roots: the RK4 stages never ask for the condition).
+// Gram eigenvalues sigma^2. The RK4 stages never ask for the condition: no square root there
+// outside the damped region.
 template <int T, int N>
 struct DampedPinv {
   using Z = Sizes<T, N>;
   typename Z::Pinv pinv;
-  typename Z::Square inv_gram;        // (J J^T + lambda^2 I)^-1
-  double gram_min = 0, gram_max = 0;  // sigma_min^2, sigma_max^2
+  typename Z::Square inv_gram;  // (J J^T + lambda^2 I)^-1
+  typename Z::Square gram;      // J J^T
 
-  double condition() const { return gram_min > 0 ? std::sqrt(gram_max / gram_min) : INFINITY; }
+  double condition() const {
+    const auto [lo, hi] = eigenvalueRange(gram);
+    return lo > 0 ? std::sqrt(std::max(hi, 0.0) / lo) : INFINITY;
+  }
 
   void compute(const typename Z::TaskJ& J, const IkOptions& o) {
-    const typename Z::Square gram = J * J.transpose();
-    const auto [lo, hi] = eigenvalueRange(gram);
-    gram_min = std::max(lo, 0.0), gram_max = std::max(hi, 0.0);
+    gram = J * J.transpose();
     const double eps2 = o.damping_threshold * o.damping_threshold;
     double lambda2 = 0;
-    if (gram_min < eps2) lambda2 = o.damping_max * o.damping_max * (1 - gram_min / eps2);
+    if (smallestEigenvalueBelow(gram, eps2)) {
+      const double lo = std::max(eigenvalueRange(gram).first, 0.0);
+      lambda2 = o.damping_max * o.damping_max * (1 - lo / eps2);
+    }
     typename Z::Square damped = gram;
     damped.diagonal().array() += lambda2;
     if constexpr (T == Eigen::Dynamic)

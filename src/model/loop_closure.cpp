@@ -19,9 +19,10 @@ Jet<S> acosJet(S u, const S& du, const S& ddu, bool& valid) {
     valid = false;
     u = S(value(u) > 0 ? kEdge : -kEdge);
   }
-  const S s2 = S(1) - u * u;
-  const S s = sqrt(s2);
-  return Jet<S>{kAngle ? S(acos(u)) : S(0), -du / s, -ddu / s - u * du * du / (s2 * s), u, s};
+  const S s = sqrt(S(1) - u * u);
+  const S inv_s = S(1) / s;  // one division on the chain from l to the jet, not three
+  const S d1 = -du * inv_s;
+  return Jet<S>{kAngle ? S(acos(u)) : S(0), d1, (-ddu + u * du * d1 * inv_s) * inv_s, u, s};
 }
 
 template <bool kAngle, class S>
@@ -38,10 +39,12 @@ Jet<S> linkAngleJet(const LoopTriangle& t, const S& l, bool& valid) {
 
 template <bool kAngle, class S>
 Jet<S> barrelAngleJet(const LoopTriangle& t, const S& l, bool& valid) {
-  const double ra = t.r_a_m, d = ra * ra - t.r_b_m * t.r_b_m;
-  const S u = l / (2.0 * ra) + d / (2.0 * ra * l);
-  const S du = 1.0 / (2.0 * ra) - d / (2.0 * ra * l * l);
-  const S ddu = d / (ra * l * l * l);
+  const double k = 0.5 / t.r_a_m, e = k * (t.r_a_m * t.r_a_m - t.r_b_m * t.r_b_m);
+  const S inv_l = S(1) / l;
+  const S e_l2 = e * inv_l * inv_l;
+  const S u = k * l + e * inv_l;  // (l^2 + r_a^2 - r_b^2) / (2 r_a l)
+  const S du = k - e_l2;
+  const S ddu = 2.0 * e_l2 * inv_l;
   const Jet<S> beta = acosJet<kAngle, S>(u, du, ddu, valid);
   // gamma = pi - sigma beta: cos gamma = -cos beta, sin gamma = sigma sin beta.
   return Jet<S>{std::numbers::pi - t.sigma * beta.value, -t.sigma * beta.d1, -t.sigma * beta.d2,

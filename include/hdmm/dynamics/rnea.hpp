@@ -25,8 +25,9 @@ void rnea(const Model& model, Data<S>& data, const VectorA<S>& q, const VectorA<
 
 // rnea<Dual> at a derivative-free state (q, qd, qdd) whose loops are already closed at (q, qd),
 // in `closed` (IkStepper::data() after sample(): y, cos_y, sin_y, yd, dy, ddy of every joint):
-// the loop closure is not done again, only ydd = dy qdd + ddy qd^2 completed. The same results
-// as rnea<Dual>(model, data, q, qd, qdd, payload_kg).
+// the loop closure is not done again, only ydd = dy qdd + ddy qd^2 completed. The same tau and
+// actuator_force as rnea<Dual>(model, data, q, qd, qdd, payload_kg); the tree coordinates stay
+// in double, in data.plain[0].
 void rneaOnClosedLoops(const Model& model, Data<Dual>& data, const Data<double>& closed,
                        const VectorA<double>& qd, const VectorA<double>& qdd,
                        const Dual& payload_kg);
