@@ -12,19 +12,19 @@ namespace {
 //   I [v; w] = [m v - h × w;  I_O w + h × v],   [v; w] ×* [f; n] = [w × f;  w × n + v × f].
 // The inertia stays in double for any S (a Dual times a double costs half a Dual product).
 template <class S, class Out>
-HDMM_ALWAYS_INLINE void bodyWrench(const SpatialInertia<double>& I, const Vector3<S>& a,
-                                   const Vector3<S>& al, const Vector3<S>& v, const Vector3<S>& w,
+HDMM_ALWAYS_INLINE void bodyWrench(const SpatialInertia<double>& I, const Vec3<S>& a,
+                                   const Vec3<S>& al, const Vec3<S>& v, const Vec3<S>& w,
                                    Out& out) {
   const Vector3<double>& h = I.h;
-  const Vector3<S> hw = v3::cross<S>(h, w), hv = v3::cross<S>(h, v), hal = v3::cross<S>(h, al),
-                   ha = v3::cross<S>(h, a), Iw = v3::rotate<S>(I.I_O, w),
-                   Ial = v3::rotate<S>(I.I_O, al);
-  Vector3<S> pv, Lv, f;
+  const Vec3<S> hw = v3::cross<S>(h, w), hv = v3::cross<S>(h, v), hal = v3::cross<S>(h, al),
+                ha = v3::cross<S>(h, a), Iw = v3::rotate<S>(I.I_O, w),
+                Ial = v3::rotate<S>(I.I_O, al);
+  Vec3<S> pv, Lv;
   for (int r = 0; r < 3; ++r) {
     pv[r] = I.mass * v[r] - hw[r];
     Lv[r] = Iw[r] + hv[r];
   }
-  const Vector3<S> wpv = v3::cross<S>(w, pv), wLv = v3::cross<S>(w, Lv), vpv = v3::cross<S>(v, pv);
+  const Vec3<S> wpv = v3::cross<S>(w, pv), wLv = v3::cross<S>(w, Lv), vpv = v3::cross<S>(v, pv);
   for (int r = 0; r < 3; ++r) {
     out[r] = I.mass * a[r] - hal[r] + wpv[r];
     out[r + 3] = Ial[r] + ha[r] + wLv[r] + vpv[r];
@@ -35,16 +35,16 @@ HDMM_ALWAYS_INLINE void bodyWrench(const SpatialInertia<double>& I, const Vector
 // I = pointMass(1, c): f = a_c, n = c × a_c, with a_c = a + al × c + w × (v + w × c) the
 // classical acceleration of the point. The payload's wrench is m times it (linear in m).
 template <class S, class Out>
-HDMM_ALWAYS_INLINE void unitPointWrench(const Vector3<double>& c, const Vector3<S>& a,
-                                        const Vector3<S>& al, const Vector3<S>& v,
-                                        const Vector3<S>& w, Out& out) {
-  const Vector3<S> wc = v3::cross<S>(w, c), alc = v3::cross<S>(al, c);
-  Vector3<S> vc;
+HDMM_ALWAYS_INLINE void unitPointWrench(const Vector3<double>& c, const Vec3<S>& a,
+                                        const Vec3<S>& al, const Vec3<S>& v, const Vec3<S>& w,
+                                        Out& out) {
+  const Vec3<S> wc = v3::cross<S>(w, c), alc = v3::cross<S>(al, c);
+  Vec3<S> vc;
   for (int r = 0; r < 3; ++r) vc[r] = v[r] + wc[r];
-  const Vector3<S> wvc = v3::cross<S>(w, vc);
-  Vector3<S> ac;
+  const Vec3<S> wvc = v3::cross<S>(w, vc);
+  Vec3<S> ac;
   for (int r = 0; r < 3; ++r) ac[r] = a[r] + alc[r] + wvc[r];
-  const Vector3<S> n = v3::cross<S>(c, ac);
+  const Vec3<S> n = v3::cross<S>(c, ac);
   for (int r = 0; r < 3; ++r) out[r] = ac[r], out[r + 3] = n[r];
 }
 
@@ -63,16 +63,16 @@ HDMM_ALWAYS_INLINE void forwardBody(const Model& model, Data<S>& data, int i, co
                                            kTrig ? &data.sin_y[i] : nullptr);
   X.store(data.liMi[i]);
   const LocalPose<S>& R = X;
-  Vector3<S> w, v, al, a;
+  Vec3<S> w, v, al, a;
   if (j.parent == 0) {  // the base is at rest, its acceleration -g: three products of zero
-    w.setZero(), v.setZero(), al.setZero();
+    w = v = al = Vec3<S>::zero();
     const Vector3<double> g = -model.gravity_W;
     a = jointRotate<K, kAligned, true, S>(R, g);
   } else {
     const S* Vp = data.v[j.parent].data();
     const S* Ap = data.a_g[j.parent].data();
-    const Vector3<S> pw = v3::cross<S>(X.p, Vp + 3), pal = v3::cross<S>(X.p, Ap + 3);
-    Vector3<S> vo, ao;
+    const Vec3<S> pw = v3::cross<S>(X.p, Vp + 3), pal = v3::cross<S>(X.p, Ap + 3);
+    Vec3<S> vo, ao;
     for (int r = 0; r < 3; ++r) vo[r] = Vp[r] - pw[r], ao[r] = Ap[r] - pal[r];
     w = jointRotate<K, kAligned, true, S>(R, Vp + 3);
     v = jointRotate<K, kAligned, true, S>(R, vo);
@@ -97,13 +97,11 @@ HDMM_ALWAYS_INLINE void forwardBody(const Model& model, Data<S>& data, int i, co
     a[c] += ydd;
   } else {
     Vector6<S> V, A;
-    V << v, w;
-    A << a, al;
+    for (int r = 0; r < 3; ++r) V[r] = v[r], V[r + 3] = w[r], A[r] = a[r], A[r + 3] = al[r];
     addJointMotion<K>(j.screw, yd, V);
     addCrossJointMotion<K>(V, j.screw, yd, A);
     addJointMotion<K>(j.screw, ydd, A);
-    v = V.template head<3>(), w = V.template tail<3>();
-    a = A.template head<3>(), al = A.template tail<3>();
+    for (int r = 0; r < 3; ++r) v[r] = V[r], w[r] = V[r + 3], a[r] = A[r], al[r] = A[r + 3];
   }
   for (int r = 0; r < 3; ++r) {
     data.v[i][r] = v[r], data.v[i][r + 3] = w[r];
@@ -120,9 +118,9 @@ HDMM_ALWAYS_INLINE void forwardBody(const Model& model, Data<S>& data, int i, co
 // out += X.actForce(F) = [R f; R n + p × R f], R of joint kind K.
 template <int K, bool kAligned, class S>
 HDMM_ALWAYS_INLINE void addActForce(const SE3<S>& X, const Vector6<S>& F, Vector6<S>& out) {
-  const Vector3<S> f = jointRotate<K, kAligned, false, S>(X.R, F.data());
-  const Vector3<S> n = jointRotate<K, kAligned, false, S>(X.R, F.data() + 3);
-  const Vector3<S> pf = v3::cross<S>(X.p, f);
+  const Vec3<S> f = jointRotate<K, kAligned, false, S>(X.R, F.data());
+  const Vec3<S> n = jointRotate<K, kAligned, false, S>(X.R, F.data() + 3);
+  const Vec3<S> pf = v3::cross<S>(X.p, f);
   for (int r = 0; r < 3; ++r) out[r] += f[r], out[r + 3] += n[r] + pf[r];
 }
 
@@ -165,7 +163,8 @@ void payloadDualPasses(const Model& model, Data<Dual>& data, const Dual& payload
   const Vector6<double>& V = p.v[tcp_body];
   Vector6<double> df;
   {
-    const Vector3<double> a = A.head<3>(), al = A.tail<3>(), v = V.head<3>(), w = V.tail<3>();
+    const Vec3<double> a{{A[0], A[1], A[2]}}, al{{A[3], A[4], A[5]}}, v{{V[0], V[1], V[2]}},
+        w{{V[3], V[4], V[5]}};
     unitPointWrench<double>(payloadCentre(model), a, al, v, w, df);
   }
   df *= payload_kg.derivatives()[0];

@@ -65,17 +65,6 @@ void forwardKinematics(const Model& model, Data<S>& data, const VectorA<S>& q, c
 }
 
 template <class S>
-void tcpKinematics(const Model& model, Data<S>& data, const VectorA<S>& q, const VectorA<S>& qd,
-                   bool close_all_loops) {
-  const VectorA<S> zero = VectorA<S>::Zero(q.size());
-  if (close_all_loops)
-    closeLoops(model, data, q, qd, zero);
-  else
-    closeLoops(model, data, model.tcp_support, q, qd, zero, false);
-  for (int i : model.tcp_support) placeBody<true>(model, data, i);
-}
-
-template <class S>
 void treeKinematics(const Model& model, Data<S>& data) {
   treeKinematicsImpl<false>(model, data);
 }
@@ -96,10 +85,6 @@ template void forwardKinematics(const Model&, Data<double>&, const VectorA<doubl
                                 const VectorA<double>&, const VectorA<double>&);
 template void forwardKinematics(const Model&, Data<Dual>&, const VectorA<Dual>&,
                                 const VectorA<Dual>&, const VectorA<Dual>&);
-template void tcpKinematics(const Model&, Data<double>&, const VectorA<double>&,
-                            const VectorA<double>&, bool);
-template void tcpKinematics(const Model&, Data<Dual>&, const VectorA<Dual>&, const VectorA<Dual>&,
-                            bool);
 template void treeKinematics(const Model&, Data<double>&);
 template void treeKinematics(const Model&, Data<Dual>&);
 template SE3<double> framePose(const Model&, const Data<double>&, int);

@@ -9,6 +9,7 @@
 
 #include "hdmm/kinematics/forward_kinematics.hpp"
 #include "hdmm/kinematics/jacobian.hpp"
+#include "hdmm/model/loop_closure.hpp"
 
 namespace hdmm {
 namespace {
@@ -69,7 +70,7 @@ struct DampedPinv {
   }
 
   void compute(const typename Z::TaskJ& J, const IkOptions& o) {
-    gram = J * J.transpose();
+    gram.noalias() = J * J.transpose();  // noalias: no temporary copied over (a stall)
     const double eps2 = o.damping_threshold * o.damping_threshold;
     double lambda2 = 0;
     if (smallestEigenvalueBelow(gram, eps2)) {
@@ -83,7 +84,7 @@ struct DampedPinv {
     else
       inv_gram = damped.inverse();  // closed-form cofactors for 2x2, 3x3
 
-    pinv = J.transpose() * inv_gram;
+    pinv.noalias() = J.transpose() * inv_gram;
   }
 };
 
@@ -111,17 +112,22 @@ class Evaluator {
       : model_(model), traj_(trajectory), o_(options), axes_(options.task_axes), data_(model) {}
 
   // Kinematics at (q, qd): TCP pose, J, Jdot, and the task quantities, from the TCP's support
-  // path; all_loops: every loop closed too (y and loops_closed, what the limit checks read).
+  // path; all_loops: every loop closed too (y and loops_closed, what the limit checks read),
+  // else only the support path's, without their loop angles y (the poses need only cos_y and
+  // sin_y, and the acos is most of the closure's cost).
   void kinematics(const Joints& q, const Joints& qd, bool all_loops) {
-    const VectorA<double> qa = q, qda = qd;
-    tcpKinematics(model_, data_, qa, qda, all_loops);
-    tcpJacobian(model_, data_, qda);
+    const VectorA<double> qa = q, qda = qd, zero = VectorA<double>::Zero(q.size());
+    if (all_loops)
+      closeLoops(model_, data_, qa, qda, zero);
+    else
+      closeLoops(model_, data_, model_.tcp_support, qa, qda, zero, false);
+    placeTcpSupportWithJacobian(model_, data_, qda);
     if constexpr (N == Eigen::Dynamic) {
-      Jt_ = axes_ * data_.J;
-      Jtdot_ = axes_ * data_.Jdot;
+      Jt_.noalias() = axes_ * data_.J;
+      Jtdot_.noalias() = axes_ * data_.Jdot;
     } else {
-      Jt_ = axes_ * Eigen::Map<const Eigen::Matrix<double, 3, N>>(data_.J.data());
-      Jtdot_ = axes_ * Eigen::Map<const Eigen::Matrix<double, 3, N>>(data_.Jdot.data());
+      Jt_.noalias() = axes_ * Eigen::Map<const Eigen::Matrix<double, 3, N>>(data_.J.data());
+      Jtdot_.noalias() = axes_ * Eigen::Map<const Eigen::Matrix<double, 3, N>>(data_.Jdot.data());
     }
     pinv_.compute(Jt_, o_);
   }
@@ -237,7 +243,7 @@ struct Stepper final : IkStepper::Impl {
     if (!solveTcpPosition(model, o, traj.sample(0).p_WT_m, q0)) return false;
     q = q0;
     ev.kinematics(q, Joints::Zero(n), true);
-    qd = ev.pinv().pinv * (ev.axes() * traj.sample(0).v_WT_m_s);
+    qd.noalias() = ev.pinv().pinv * (ev.axes() * traj.sample(0).v_WT_m_s);
     return true;
   }
 
@@ -268,8 +274,8 @@ struct Stepper final : IkStepper::Impl {
     s.qd_m_s = qd;
     s.qdd_m_s2 = qdd;
     s.x_m = d.p_WT;
-    s.v_m_s = d.J * qd;
-    s.a_m_s2 = d.J * qdd + d.Jdot * qd;
+    s.v_m_s.noalias() = d.J * qd;
+    s.a_m_s2.noalias() = d.J * qdd + d.Jdot * qd;
     s.condition = condition;
     res.max_condition = std::max(res.max_condition, condition);
     const double err = (ev.axes() * (s.x_ref_m - s.x_m)).norm();

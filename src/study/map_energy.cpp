@@ -37,6 +37,37 @@ struct Cell {
   }
 };
 
+// The lanes' bilinear interpolation from the column-major copy z_cols: along speed on the
+// rows lo .. lo + kLanes - 1 of columns j and j + 1 (two loads), then along force per lane
+// (two permutes). Where the lanes' rows span more than that window, the gathers of Cell::of.
+[[gnu::always_inline]] inline Lanes lanesOf(const Cell<Lanes>& cell, const std::vector<double>& z,
+                                            const std::vector<double>& z_cols, std::size_t stride) {
+  const std::int64_t lo = minOf(cell.i);
+  if (maxOf(cell.i) - lo > kLanes - 2) return cell.of(z);
+  const double* c0 = z_cols.data() + cell.j * stride + static_cast<std::size_t>(lo);
+  const Lanes rows = (1 - cell.wv) * loadLanes(c0) + cell.wv * loadLanes(c0 + stride);
+  const LaneInts k = cell.i + LaneInts(-lo);
+  return (1 - cell.wf) * permute(rows, k) + cell.wf * permute(rows, k + LaneInts(1));
+}
+
+template <class R>
+R lookup(const Cell<R>& cell, const std::vector<double>& z, const std::vector<double>& z_cols,
+         std::size_t stride) {
+  if constexpr (kIsLanes<R>)
+    return lanesOf(cell, z, z_cols, stride);
+  else
+    return cell.of(z);
+}
+
+// Column-major copy of a row-major [force][speed] table, columns padded to `stride`.
+std::vector<double> columnsOf(const std::vector<double>& z, std::size_t n_force,
+                              std::size_t n_speed, std::size_t stride) {
+  std::vector<double> cols(n_speed * stride, 0.0);
+  for (std::size_t j = 0; j < n_speed; ++j)
+    for (std::size_t i = 0; i < n_force; ++i) cols[j * stride + i] = z[i * n_speed + j];
+  return cols;
+}
+
 template <class R>
 Cell<R> cellOf(const PowerMap& m, R f, double v) {
   if (v < 0) f = -f, v = -v;  // (f, v) ~ (-f, -v)
@@ -74,6 +105,9 @@ PowerMap buildPowerMap(const emla::EmlaParams& p, double vmax, double fmax, int 
       if (pl < 0) eta = s.dc_power_W < 0 ? s.dc_power_W / pl : 0.0;
       m.efficiency.push_back(eta);
     }
+  m.column_stride = static_cast<std::size_t>(nf) + kLanes;
+  m.dc_power_columns_W = columnsOf(m.dc_power_W, nf, ns, m.column_stride);
+  m.efficiency_columns = columnsOf(m.efficiency, nf, ns, m.column_stride);
   return m;
 }
 
@@ -82,10 +116,11 @@ void BasicMapEnergyAccumulator<R>::add(double w, const R& f, double v) {
   using std::isfinite;
   using std::max;
   const Cell<R> cell = cellOf(*map_, f, v);
-  const R p = f * v, eta = cell.of(map_->efficiency);
+  const std::size_t stride = map_->column_stride;
+  const R p = f * v, eta = lookup(cell, map_->efficiency, map_->efficiency_columns, stride);
   R paper = select(p > 0.0 && eta > 0.0, R(p / eta), R(0.0));
   paper = select(p < 0.0 && isfinite(eta), R(p * eta), paper);
-  R dc = cell.of(map_->dc_power_W);
+  R dc = lookup(cell, map_->dc_power_W, map_->dc_power_columns_W, stride);
   if (!regen_) paper = max(paper, R(0.0)), dc = max(dc, R(0.0));
   paper_J_ += w * paper;
   power_map_J_ += w * dc;

@@ -3,10 +3,13 @@
 // map's interpolation error, and converges as the grid is refined.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdio>
+#include <random>
 
 #include "hdmm/emla/efficiency_map.hpp"
 #include "hdmm/io/study_config.hpp"
+#include "hdmm/scalar/lanes.hpp"
 #include "hdmm/study/map_energy.hpp"
 #include "hdmm/study/payload_study.hpp"
 #include "reference_machine.hpp"
@@ -55,6 +58,52 @@ TEST(MapEnergy, PowerMapAgreesWithTheQuasiStaticModelWithinItsInterpolationError
     // The dynamics (inertia, di/dt, elastic rates) change the cycle energy by under 0.5 %.
     EXPECT_NEAR(full.summary.energy_J, quasi_static, 5e-3 * std::abs(quasi_static));
     EXPECT_LT(previous, 1e-4 * std::abs(quasi_static));  // 201 x 401 grid: within 0.01 %
+  }
+}
+
+// The payload lanes' lookups (one column load and two permutes while the lanes' force rows lie
+// within kLanes - 1 consecutive rows, else gathers) against one scalar accumulator per lane.
+// Lanes close together take the window, lanes spread over the map the gathers, and lanes
+// spanning 6 or 7 rows the edge between them; the test counts the cases from the grid itself.
+// Forces and speeds beyond the grid test the clamping.
+TEST(MapEnergy, LanesMatchOneScalarAccumulatorPerLane) {
+  const io::StudyInputs in = io::loadStudy(test::referenceConfigPath(), {.emla = true});
+  const double fmax = 20e3, vmax = 0.1;
+  const PowerMap map = buildPowerMap(in.emlas[0], vmax, fmax, 26, 51);
+  const double step = map.force_N[1] - map.force_N[0];
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> force(-1.2 * fmax, 1.2 * fmax),
+      speed(-1.2 * vmax, 1.2 * vmax), tight(0, 2.0 * step), edge(5.0 * step, 8.0 * step);
+  for (bool regen : {true, false}) {
+    BasicMapEnergyAccumulator<Lanes> lanes(map, regen);
+    std::vector<MapEnergyAccumulator> alone(kLanes, MapEnergyAccumulator(map, regen));
+    int spans[3] = {0, 0, 0};  // <= 6 rows (window), 7 rows (gathers, the edge), more
+    for (int k = 0; k < 6000; ++k) {
+      const double v = speed(rng), w = 1e-3 * (1 + k % 3);
+      const int mode = k % 3;  // tight, near the edge, spread
+      const double base = force(rng);
+      const double delta = mode == 0 ? tight(rng) / (kLanes - 1) : edge(rng) / (kLanes - 1);
+      Lanes f;
+      std::int64_t lo = 1 << 30, hi = -1;
+      for (int l = 0; l < kLanes; ++l) {
+        f.set(l, mode == 2 ? force(rng) : base + l * delta);
+        const double x = std::clamp(v < 0 ? -f[l] : f[l], map.force_N.front(), map.force_N.back());
+        const auto row = std::min<std::int64_t>(std::floor((x - map.force_N.front()) / step),
+                                                static_cast<std::int64_t>(map.force_N.size()) - 2);
+        lo = std::min(lo, row), hi = std::max(hi, row);
+        alone[l].add(w, f[l], v);
+      }
+      spans[hi - lo <= kLanes - 2 ? 0 : hi - lo == kLanes - 1 ? 1 : 2] += 1;
+      lanes.add(w, f, v);
+    }
+    EXPECT_GT(spans[0], 2000);
+    EXPECT_GT(spans[1], 100);
+    EXPECT_GT(spans[2], 1500);
+    for (int l = 0; l < kLanes; ++l) {
+      const MapEnergies a = lanes.energies(l), b = alone[l].energies();
+      EXPECT_NEAR(a.paper_J, b.paper_J, 1e-12 * std::abs(b.paper_J)) << "lane " << l;
+      EXPECT_NEAR(a.power_map_J, b.power_map_J, 1e-12 * std::abs(b.power_map_J)) << "lane " << l;
+    }
   }
 }
 

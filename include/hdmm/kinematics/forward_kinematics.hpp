@@ -15,14 +15,6 @@ void forwardKinematics(const Model& model, Data<S>& data, const VectorA<S>& q);
 template <class S>
 void forwardKinematics(const Model& model, Data<S>& data, const VectorA<S>& q,
                        const VectorA<S>& qd);
-// Loop closure (at qd) and poses of the TCP's support path only (Model::tcp_support): all that
-// tcpJacobian needs, for the inverse kinematics. The other bodies keep stale poses; their loops
-// are closed too (y, loops_closed) with close_all_loops, else loops_closed reports the support
-// path's loops alone and the support path's loop angles y are not computed (closeLoops with
-// angles false: the poses need only their cos and sin).
-template <class S>
-void tcpKinematics(const Model& model, Data<S>& data, const VectorA<S>& q, const VectorA<S>& qd,
-                   bool close_all_loops = false);
 // Poses, twists and spatial accelerations.
 template <class S>
 void forwardKinematics(const Model& model, Data<S>& data, const VectorA<S>& q, const VectorA<S>& qd,

@@ -14,8 +14,14 @@
 
 namespace hdmm {
 
-// Needs forwardKinematics or tcpKinematics (poses and loop closure at the current qd) first.
+// Needs forwardKinematics (poses and loop closure at the current qd) first.
 template <class S>
 void tcpJacobian(const Model& model, Data<S>& data, const VectorA<S>& qd);
+
+// The poses of the TCP's support path (Model::tcp_support: liMi, oMi from y, cos_y, sin_y) and
+// tcpJacobian in one pass: all that the inverse kinematics needs. Needs only the loop closure
+// of the support path at qd (closeLoops); the other bodies keep stale poses.
+template <class S>
+void placeTcpSupportWithJacobian(const Model& model, Data<S>& data, const VectorA<S>& qd);
 
 }  // namespace hdmm

@@ -67,17 +67,17 @@ inline bool axisAligned(const Joint& joint, int k) {
 
 // R x, or R^T x with kTranspose, for the R of joint kind K, axis-aligned or not.
 template <int K, bool kAligned, bool kTranspose, class S, class M, class X>
-HDMM_ALWAYS_INLINE Vector3<S> jointRotate(const M& R, const X& x) {
+HDMM_ALWAYS_INLINE Vec3<S> jointRotate(const M& R, const X& x) {
   if constexpr (kAligned && K >= 3) {
     constexpr int ax = K - 3, a = (ax + 1) % 3, b = (ax + 2) % 3;
     const auto at = [&](int r, int c) { return kTranspose ? R(c, r) : R(r, c); };
-    Vector3<S> out;
+    Vec3<S> out;
     out[ax] = x[ax];
     out[a] = at(a, a) * x[a] + at(a, b) * x[b];
     out[b] = at(b, a) * x[a] + at(b, b) * x[b];
     return out;
   } else if constexpr (kAligned && K >= 0) {
-    return Vector3<S>(x[0], x[1], x[2]);
+    return {{x[0], x[1], x[2]}};
   } else if constexpr (kTranspose) {
     return v3::rotateT<S>(R, x);
   } else {
@@ -92,6 +92,14 @@ template <class S>
 struct LocalPose {
   S R[3][3], p[3];
   HDMM_ALWAYS_INLINE const S& operator()(int r, int c) const { return R[r][c]; }
+  HDMM_ALWAYS_INLINE static LocalPose load(const SE3<S>& X) {
+    LocalPose out;
+    for (int r = 0; r < 3; ++r) {
+      for (int c = 0; c < 3; ++c) out.R[r][c] = X.R(r, c);
+      out.p[r] = X.p[r];
+    }
+    return out;
+  }
   HDMM_ALWAYS_INLINE void store(SE3<S>& out) const {
     for (int r = 0; r < 3; ++r) {
       for (int c = 0; c < 3; ++c) out.R(r, c) = R[r][c];

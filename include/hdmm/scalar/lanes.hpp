@@ -14,6 +14,10 @@
 #include <cstdint>
 #include <type_traits>
 
+#if defined(__AVX512F__)
+#include <immintrin.h>
+#endif
+
 #include "hdmm/spatial/types.hpp"
 
 namespace hdmm {
@@ -247,11 +251,46 @@ inline LaneInts toIndex(const Lanes& x) {
 }
 inline std::size_t toIndex(double x) { return static_cast<std::size_t>(x); }
 inline Lanes gather(const double* table, const LaneInts& i) {
+#if defined(__AVX512F__)
+  // One gather instruction: set lane by lane, the vector is assembled through the stack, and
+  // its wide reload of eight narrow stores stalls store-to-load forwarding.
+  return Lanes(reinterpret_cast<lanes_detail::Vec>(
+      _mm512_i64gather_pd(reinterpret_cast<__m512i>(i.vec()), table, sizeof(double))));
+#else
   Lanes r;
   for (int l = 0; l < kLanes; ++l) r.set(l, table[i[l]]);
   return r;
+#endif
 }
 inline double gather(const double* table, std::size_t i) { return table[i]; }
+// Lane l of the result is lane k[l] of v (0 <= k[l] < kLanes): a gather from eight values held
+// in a register, one permute instruction.
+inline Lanes permute(const Lanes& v, const LaneInts& k) {
+#if defined(__AVX512F__)
+  return Lanes(reinterpret_cast<lanes_detail::Vec>(_mm512_permutexvar_pd(
+      reinterpret_cast<__m512i>(k.vec()), reinterpret_cast<__m512d>(v.vec()))));
+#else
+  Lanes r;
+  for (int l = 0; l < kLanes; ++l) r.set(l, v[k[l]]);
+  return r;
+#endif
+}
+// kLanes consecutive doubles from p (unaligned).
+inline Lanes loadLanes(const double* p) {
+  Lanes::Vec x;
+  __builtin_memcpy(&x, p, sizeof x);
+  return Lanes(x);
+}
+inline std::int64_t minOf(const LaneInts& a) {
+  std::int64_t m = a[0];
+  for (int l = 1; l < kLanes; ++l) m = a[l] < m ? a[l] : m;
+  return m;
+}
+inline std::int64_t maxOf(const LaneInts& a) {
+  std::int64_t m = a[0];
+  for (int l = 1; l < kLanes; ++l) m = a[l] > m ? a[l] : m;
+  return m;
+}
 
 inline double toReal(std::size_t n) { return static_cast<double>(n); }
 inline Lanes toReal(const LaneInts& n) {

@@ -17,7 +17,12 @@ namespace hdmm::study {
 struct PowerMap {
   std::vector<double> speed_m_s, force_N;      // ascending, uniform grids
   std::vector<double> dc_power_W, efficiency;  // row-major [force][speed]; NaN: undefined
-  double dcPower(double f, double v) const;    // bilinear; clamped to the grid
+  // The same, column-major [speed][force] with columns of column_stride (force_N.size() plus
+  // kLanes of padding): the payload lanes share the speed, so their forces' rows are a few
+  // consecutive entries of one column (one load instead of gathers).
+  std::vector<double> dc_power_columns_W, efficiency_columns;
+  std::size_t column_stride = 0;
+  double dcPower(double f, double v) const;  // bilinear; clamped to the grid
   double dcEfficiency(double f, double v) const;
 };
 
