@@ -3,7 +3,8 @@
 // RNEA (gravity through X_{W,i}, 6x6 inertias), rnea<Dual> with derivative-free kinematics against
 // the all-Dual recursion, and the TCP Jacobian derivative against the 6x6 dAd recursion of the
 // paper (Algorithm 1, line 18), and the RNEA on the CLIK sample's loop closure against rnea<Dual>
-// closing the loops itself, and the axis-aligned joint transforms against the general 3x3 ones.
+// closing the loops itself, and the axis-aligned joint transforms and coordinate-axis screws
+// against the general code.
 // Same physics, other rounding: tolerance 1e-12 relative.
 #include <gtest/gtest.h>
 
@@ -159,31 +160,52 @@ TEST(FastPaths, RneaOnTheStepperLoopClosureEqualsRnea) {
   EXPECT_LT(worst, kTol);
 }
 
-// Data::axis_aligned selects transforms that skip R's exact zeros and ones; cleared, the same
-// Data runs the general 3x3 products. The reference machine's revolutes turn about z with
-// placements about z, and its rods slide without placement rotation: all but the telescope.
-TEST(FastPaths, AxisAlignedTransformsEqualTheGeneralOnes) {
+// Data::axis_aligned selects transforms that skip R's exact zeros and ones, and Data::screw_kind
+// the code of a joint about or along a coordinate axis; cleared, the same Data runs the general
+// 3x3 products, and with screw_kind -1 also the general screw code (exp of the screw, S^T f,
+// the full twist products). The reference machine's revolutes turn about z with placements
+// about z, and its rods slide without placement rotation: all but the telescope. The one-pass
+// poses and Jacobian of the support path (what the inverse kinematics runs) are checked against
+// forwardKinematics and tcpJacobian on the same Data kinds.
+TEST(FastPaths, AxisAlignedAndCoordinateScrewsEqualTheGeneralCode) {
   const Model model = test::referenceModel();
-  Data<double> fast(model), general(model);
+  Data<double> fast(model), general(model), screws(model), one_pass(model);
   EXPECT_EQ(std::count(fast.axis_aligned.begin() + 1, fast.axis_aligned.end(), 1),
             model.nbodies() - 2);
+  EXPECT_EQ(std::count(fast.screw_kind.begin() + 1, fast.screw_kind.end(), -1), 0);
   std::fill(general.axis_aligned.begin(), general.axis_aligned.end(), 0);
+  std::fill(screws.axis_aligned.begin(), screws.axis_aligned.end(), 0);
+  std::fill(screws.screw_kind.begin(), screws.screw_kind.end(), -1);
   std::mt19937 rng(29);
   double worst = 0;
+  const auto diff = [](const auto& A, const auto& B) {
+    return (A - B).cwiseAbs().maxCoeff() / std::max(B.cwiseAbs().maxCoeff(), 1.0);
+  };
   for (int n = 0; n < kSamples; ++n) {
     const auto [q, qd, qdd] = randomState(model, rng);
-    for (Data<double>* d : {&fast, &general}) {
+    for (Data<double>* d : {&fast, &general, &screws}) {
       rnea(model, *d, q, qd, qdd, 150.0);
       forwardKinematics(model, *d, q, qd);
       tcpJacobian(model, *d, qd);
     }
-    for (int i = 1; i < model.nbodies(); ++i) {
-      worst = std::max(worst, relDiff(fast.tau[i], general.tau[i]));
-      worst = std::max(worst, (fast.oMi[i].R - general.oMi[i].R).cwiseAbs().maxCoeff());
-      worst = std::max(worst, (fast.oMi[i].p - general.oMi[i].p).cwiseAbs().maxCoeff());
+    const VectorA<double> zero = VectorA<double>::Zero(q.size());
+    closeLoops(model, one_pass, model.tcp_support, q, qd, zero, false);
+    placeTcpSupportWithJacobian(model, one_pass, qd);
+    for (const Data<double>* d : {&general, &screws}) {
+      for (int i = 1; i < model.nbodies(); ++i) {
+        worst = std::max(worst, relDiff(fast.tau[i], d->tau[i]));
+        worst =
+            std::max({worst, diff(fast.oMi[i].R, d->oMi[i].R), diff(fast.oMi[i].p, d->oMi[i].p)});
+      }
     }
-    worst = std::max({worst, (fast.J - general.J).norm() / general.J.norm(),
-                      (fast.Jdot - general.Jdot).norm() / std::max(general.Jdot.norm(), 1.0)});
+    for (const Data<double>* d : {&general, &screws, &one_pass}) {
+      worst = std::max({worst, diff(d->J, fast.J), diff(d->Jdot, fast.Jdot), diff(d->Js, fast.Js),
+                        diff(d->Jsdot, fast.Jsdot), diff(d->p_WT, fast.p_WT)});
+    }
+    for (int i : model.tcp_support) {
+      worst = std::max(
+          {worst, diff(one_pass.oMi[i].R, fast.oMi[i].R), diff(one_pass.oMi[i].p, fast.oMi[i].p)});
+    }
   }
   EXPECT_LT(worst, kTol);
 }
