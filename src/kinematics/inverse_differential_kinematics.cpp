@@ -41,16 +41,17 @@ std::pair<double, double> eigenvalueRange(const Square& G) {
   }
 }
 
-// lambda_min(G) < x for the same G: for 2x2, lambda_min = mean - r, r = sqrt(half^2 + G10^2),
-// compared without the square root.
+// The smallest eigenvalue of G, clamped at 0, where it is below x; -1 where it is not. For 2x2,
+// lambda_min = mean - r with r = sqrt(half^2 + G10^2) is compared without the square root,
+// which is taken only below x.
 template <class Square>
-bool smallestEigenvalueBelow(const Square& G, double x) {
+double smallestEigenvalueBelow(const Square& G, double x) {
   if constexpr (Square::RowsAtCompileTime == 2) {
     const double m = 0.5 * (G(0, 0) + G(1, 1)) - x, half = 0.5 * (G(0, 0) - G(1, 1));
-    return m < 0 || m * m < half * half + G(1, 0) * G(1, 0);
-  } else {
-    return eigenvalueRange(G).first < x;
+    if (!(m < 0 || m * m < half * half + G(1, 0) * G(1, 0))) return -1;
   }
+  const double lo = eigenvalueRange(G).first;
+  return lo < x ? std::max(lo, 0.0) : -1;
 }
 
 // Damped pseudoinverse J+ = J^T (J J^T + lambda^2 I)^-1 with the damping of Maciejewski and
@@ -73,10 +74,8 @@ struct DampedPinv {
     gram.noalias() = J * J.transpose();  // noalias: no temporary copied over (a stall)
     const double eps2 = o.damping_threshold * o.damping_threshold;
     double lambda2 = 0;
-    if (smallestEigenvalueBelow(gram, eps2)) {
-      const double lo = std::max(eigenvalueRange(gram).first, 0.0);
+    if (const double lo = smallestEigenvalueBelow(gram, eps2); lo >= 0)
       lambda2 = o.damping_max * o.damping_max * (1 - lo / eps2);
-    }
     typename Z::Square damped = gram;
     damped.diagonal().array() += lambda2;
     if constexpr (T == Eigen::Dynamic)

@@ -63,9 +63,10 @@ TEST(MapEnergy, PowerMapAgreesWithTheQuasiStaticModelWithinItsInterpolationError
 
 // The payload lanes' lookups (one column load and two permutes while the lanes' force rows lie
 // within kLanes - 1 consecutive rows, else gathers) against one scalar accumulator per lane.
-// Lanes close together take the window, lanes spread over the map the gathers, and lanes
-// spanning 6 or 7 rows the edge between them; the test counts the cases from the grid itself.
-// Forces and speeds beyond the grid test the clamping.
+// Lanes close together take the window, lanes spread over the map the gathers, and lanes whose
+// first and last rows lie 6 apart (the window's last row used) or 7 apart (the first case of
+// the gathers) the edge between them; the test counts the cases from the grid itself. Forces
+// and speeds beyond the grid test the clamping.
 TEST(MapEnergy, LanesMatchOneScalarAccumulatorPerLane) {
   const io::StudyInputs in = io::loadStudy(test::referenceConfigPath(), {.emla = true});
   const double fmax = 20e3, vmax = 0.1;
@@ -77,7 +78,8 @@ TEST(MapEnergy, LanesMatchOneScalarAccumulatorPerLane) {
   for (bool regen : {true, false}) {
     BasicMapEnergyAccumulator<Lanes> lanes(map, regen);
     std::vector<MapEnergyAccumulator> alone(kLanes, MapEnergyAccumulator(map, regen));
-    int spans[3] = {0, 0, 0};  // <= 6 rows (window), 7 rows (gathers, the edge), more
+    // hi - lo of the lanes' rows: < 6 and 6 (window, its edge), 7 (gathers, their edge), more
+    int spans[4] = {0, 0, 0, 0};
     for (int k = 0; k < 6000; ++k) {
       const double v = speed(rng), w = 1e-3 * (1 + k % 3);
       const int mode = k % 3;  // tight, near the edge, spread
@@ -93,12 +95,13 @@ TEST(MapEnergy, LanesMatchOneScalarAccumulatorPerLane) {
         lo = std::min(lo, row), hi = std::max(hi, row);
         alone[l].add(w, f[l], v);
       }
-      spans[hi - lo <= kLanes - 2 ? 0 : hi - lo == kLanes - 1 ? 1 : 2] += 1;
+      spans[std::clamp<std::int64_t>(hi - lo - (kLanes - 3), 0, 3)] += 1;
       lanes.add(w, f, v);
     }
     EXPECT_GT(spans[0], 2000);
     EXPECT_GT(spans[1], 100);
-    EXPECT_GT(spans[2], 1500);
+    EXPECT_GT(spans[2], 100);
+    EXPECT_GT(spans[3], 1500);
     for (int l = 0; l < kLanes; ++l) {
       const MapEnergies a = lanes.energies(l), b = alone[l].energies();
       EXPECT_NEAR(a.paper_J, b.paper_J, 1e-12 * std::abs(b.paper_J)) << "lane " << l;

@@ -252,8 +252,8 @@ inline LaneInts toIndex(const Lanes& x) {
 inline std::size_t toIndex(double x) { return static_cast<std::size_t>(x); }
 inline Lanes gather(const double* table, const LaneInts& i) {
 #if defined(__AVX512F__)
-  // One gather instruction: set lane by lane, the vector is assembled through the stack, and
-  // its wide reload of eight narrow stores stalls store-to-load forwarding.
+  // One gather instruction. Set lane by lane instead, the vector would be assembled through
+  // the stack, and its wide reload of eight narrow stores stalls store-to-load forwarding.
   return Lanes(reinterpret_cast<lanes_detail::Vec>(
       _mm512_i64gather_pd(reinterpret_cast<__m512i>(i.vec()), table, sizeof(double))));
 #else
