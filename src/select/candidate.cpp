@@ -81,16 +81,28 @@ void consider(CandidateEvaluation& c, const std::string& actuator, const char* n
 
 CandidateEvaluation evaluateCandidate(const SelectionProblem& P, const Catalogue& cat,
                                       const std::vector<PartChoice>& choice) {
-  if (choice.size() != P.slots.size())
+  std::vector<EmlaParts> parts;
+  parts.reserve(choice.size());
+  for (const PartChoice& c : choice)
+    parts.push_back({&entry(cat.motors, c.motor, "motor"),
+                     &entry(cat.gearheads, c.gearhead, "gearhead"),
+                     &entry(cat.screws, c.screw, "screw")});
+  return evaluateCandidate(P, parts);
+}
+
+CandidateEvaluation evaluateCandidate(const SelectionProblem& P,
+                                      const std::vector<EmlaParts>& parts) {
+  if (parts.size() != P.slots.size())
     throw std::invalid_argument("evaluateCandidate: one part choice per actuator expected");
+  for (const EmlaParts& p : parts)
+    if (!p.motor || !p.gearhead || !p.screw)
+      throw std::invalid_argument("evaluateCandidate: a motor, gearhead and screw per actuator");
   CandidateEvaluation c;
   std::vector<InertialParameters> pi(P.regressor.bodies.size());
   for (std::size_t i = 0; i < P.slots.size(); ++i) {
     const ActuatorSlot& slot = P.slots[i];
     ActuatorEvaluation e;
-    e.parts = {&entry(cat.motors, choice[i].motor, "motor"),
-               &entry(cat.gearheads, choice[i].gearhead, "gearhead"),
-               &entry(cat.screws, choice[i].screw, "screw")};
+    e.parts = parts[i];
     e.bodies = slotBodies(slot, partsGeometry(e.parts));
     e.fits = e.bodies.rod_tube_length_m >= e.bodies.travel_m;
     if (slot.barrel_body >= 0) {

@@ -77,4 +77,9 @@ struct CandidateEvaluation {
 CandidateEvaluation evaluateCandidate(const SelectionProblem& problem, const Catalogue& catalogue,
                                       const std::vector<PartChoice>& choice);
 
+// The same for parts that need not be in a catalogue (a gearhead of a continuous ratio, a scaled
+// motor): one set per actuator, none null.
+CandidateEvaluation evaluateCandidate(const SelectionProblem& problem,
+                                      const std::vector<EmlaParts>& parts);
+
 }  // namespace hdmm::selection
