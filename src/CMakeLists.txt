@@ -54,6 +54,7 @@ add_library(hdmm
   select/emla_assembly.cpp
   select/part_checks.cpp
   select/candidate.cpp
+  select/objectives.cpp
   io/yaml_reader.cpp
   io/machine_config.cpp
   io/trajectory_config.cpp
