@@ -55,6 +55,7 @@ add_library(hdmm
   select/part_checks.cpp
   select/candidate.cpp
   select/objectives.cpp
+  select/exhaustive_search.cpp
   io/yaml_reader.cpp
   io/machine_config.cpp
   io/trajectory_config.cpp

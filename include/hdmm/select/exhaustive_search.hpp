@@ -1,0 +1,117 @@
+#pragma once
+// The exact exhaustive search of a catalogue for the whole machine (docs/method.md, "Exhaustive
+// search"): every actuator may take every motor x gearhead x screw of the catalogue, and the
+// search returns the Pareto front of the feasible machine designs, the best designs by rank, the
+// counts of the rejected ones by reason and the closest candidate when nothing is feasible.
+//
+// The search never keeps an evaluation it does not need: memory grows with the designs kept
+// (the fronts, the ranked lists, one closest design per group), not with the designs evaluated.
+//
+// Steps, each exact:
+//   1. Screening: the checks that do not depend on the loads (the fit on the mounts, the motor's
+//      speed through ratio and lead, the gearhead's input speed, the screw's nut and critical
+//      speed) depend on one actuator's option alone and on the motion, so an option that fails
+//      one fails in every machine: it is pruned before any load is computed.
+//   2. Coupling groups: actuator a's loads depend on the option of actuator b only when b's
+//      barrel or rod loads a (a non-empty regressor block Y[body][a]). The groups are the
+//      connected components of that relation; an actuator's evaluation depends only on the
+//      options of its group, so groups are searched apart.
+//   3. Within a group: joint enumeration of the product of its options when that product is at
+//      most `joint_limit`; otherwise a fixed-point iteration (not proven exact; see
+//      ExhaustiveResult::Group::converged and the test against the joint enumeration).
+//   4. Across groups: energy, mass and price add up over actuators, so a group's combination
+//      strictly dominated by another of the same group is strictly dominated in every machine and
+//      is dropped; the front is the non-dominated set of the product of the groups' fronts. The
+//      peak DC power (the peak of the summed DC power) does not add up: with it among the
+//      objectives the whole machine is one group.
+#include <cstdint>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "hdmm/select/candidate.hpp"
+#include "hdmm/select/objectives.hpp"
+#include "hdmm/support/cancellation.hpp"
+
+namespace hdmm::selection {
+
+struct ExhaustiveOptions {
+  std::vector<Objective> objectives = {Objective::Energy, Objective::Mass, Objective::Price};
+  std::size_t keep = 20;  // the ranked designs kept (the front is kept whole)
+  // A group is enumerated jointly when the product of its options (after screening) is at most
+  // this; otherwise its options are iterated to a fixed point.
+  double joint_limit = 1e6;
+  std::size_t max_iterations = 20;  // of a fixed point
+  bool screen = true;               // step 1; false evaluates every option
+  CancellationCheck check;          // called before every evaluation
+};
+
+// One machine design and its full evaluation.
+struct Design {
+  std::vector<PartChoice> choice;  // one per actuator
+  CandidateEvaluation evaluation;  // binding, utilisation, per-actuator checks and margins
+  std::vector<double> objectives;  // in the order of ExhaustiveOptions::objectives
+};
+
+struct ExhaustiveResult {
+  // Feasible and non-dominated, sorted by their objectives (lexicographically); of designs with
+  // equal objectives, the first in the order of the choices (actuator 0's motor, gearhead,
+  // screw first) is kept, as nonDominated over that order.
+  std::vector<Design> front;
+  // The best feasible designs, at most `keep`, best first: by their objectives compared
+  // lexicographically (the first objective, then the next on a tie), then by choice.
+  std::vector<Design> ranked;
+  // The design with the lowest binding utilisation of all (feasible or not); when nothing is
+  // feasible, the closest and what it misses (evaluation.binding). has_closest is false only
+  // when nothing was evaluated (cancelled, or an empty catalogue).
+  bool has_closest = false;
+  Design closest;
+
+  struct Group {
+    std::vector<int> actuators;   // coupled through their bodies' loads
+    double options = 0;           // the product of their options after screening
+    bool joint = true;            // enumerated jointly; false: a fixed point
+    std::size_t iterations = 0;   // of the fixed point
+    bool converged = true;        // the fixed point's contexts stopped changing
+    std::uint64_t evaluated = 0;  // evaluations of the group's combinations
+    std::uint64_t feasible = 0;
+    std::size_t front = 0;  // the group's combinations not strictly dominated within it
+  };
+  std::vector<Group> groups;
+
+  std::vector<std::uint64_t> options;           // per actuator: motors x gearheads x screws
+  std::vector<std::uint64_t> screened;          // per actuator: the options left by screening
+  double designs = 0;                           // the product of the options: the whole space
+  std::map<std::string, std::uint64_t> pruned;  // options screened out, by the failing check
+  // Evaluations (of a group's combination; the other groups' actuators take fixed options and
+  // are not judged), and those that failed, by the group's binding check ("lift: screw L10
+  // life"): evaluated = feasible + the sum of rejected. A fixed point may evaluate a
+  // combination more than once; each evaluation counts.
+  std::uint64_t evaluated = 0, feasible = 0;
+  std::map<std::string, std::uint64_t> rejected;
+  std::uint64_t final_evaluations = 0;  // of the designs returned, in full
+};
+
+// The search of `catalogue` for `problem`. Throws std::invalid_argument on empty objectives.
+ExhaustiveResult exhaustiveSearch(const SelectionProblem& problem, const Catalogue& catalogue,
+                                  const ExhaustiveOptions& options = {});
+
+// loads[a]: the actuators whose bodies (barrel or rod) load actuator a, from the regressor's
+// non-empty blocks, a itself included when its own bodies load it.
+std::vector<std::vector<int>> bodyLoadDependencies(const SelectionProblem& problem);
+
+// The coupling groups of step 2, each in actuator order, ordered by their first actuator.
+std::vector<std::vector<int>> couplingGroups(const SelectionProblem& problem);
+
+// Step 1 for one option of one actuator: pass, or the first failing check's name
+// ("lift: screw nut speed") and the highest utilisation of the screened checks (a lower bound of
+// the option's binding utilisation in every machine).
+struct ScreenResult {
+  bool pass = true;
+  std::string reason;
+  double utilisation_percent = 0;
+};
+ScreenResult screenOption(const SelectionProblem& problem, const Catalogue& catalogue, int actuator,
+                          const PartChoice& choice);
+
+}  // namespace hdmm::selection

@@ -1,0 +1,594 @@
+#include "hdmm/select/exhaustive_search.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numeric>
+#include <stdexcept>
+
+namespace hdmm::selection {
+
+std::vector<std::vector<int>> bodyLoadDependencies(const SelectionProblem& P) {
+  const std::size_t n = P.slots.size();
+  std::vector<std::vector<int>> loads(n);
+  for (std::size_t a = 0; a < n; ++a)
+    for (std::size_t b = 0; b < n; ++b) {
+      const ActuatorSlot& s = P.slots[b];
+      bool loads_a = false;
+      for (const int body : {s.barrel_body, s.rod_body})
+        if (body >= 0 && P.regressor.Y[static_cast<std::size_t>(body)][a].rows() > 0)
+          loads_a = true;
+      if (loads_a) loads[a].push_back(static_cast<int>(b));
+    }
+  return loads;
+}
+
+std::vector<std::vector<int>> couplingGroups(const SelectionProblem& P) {
+  const std::size_t n = P.slots.size();
+  std::vector<std::size_t> root(n);
+  std::iota(root.begin(), root.end(), std::size_t{0});
+  const auto find = [&root](std::size_t i) {
+    while (root[i] != i) i = root[i] = root[root[i]];
+    return i;
+  };
+  const auto loads = bodyLoadDependencies(P);
+  for (std::size_t a = 0; a < n; ++a)
+    for (const int b : loads[a]) {
+      const std::size_t ra = find(a), rb = find(static_cast<std::size_t>(b));
+      root[std::max(ra, rb)] = std::min(ra, rb);
+    }
+  std::vector<std::vector<int>> groups;
+  std::vector<int> group_of(n, -1);
+  for (std::size_t a = 0; a < n; ++a) {
+    const std::size_t r = find(a);
+    if (group_of[r] < 0) {
+      group_of[r] = static_cast<int>(groups.size());
+      groups.emplace_back();
+    }
+    groups[static_cast<std::size_t>(group_of[r])].push_back(static_cast<int>(a));
+  }
+  return groups;
+}
+
+namespace {
+
+// The slot's bodies, as evaluateCandidate builds them (a direct actuator's parts on a rod tube
+// just as long as the travel).
+EmlaBodies searchSlotBodies(const ActuatorSlot& slot, const EmlaPartsGeometry& g) {
+  if (slot.barrel_body >= 0)
+    return emlaBodies(g, slot.stroke_m, slot.pin_length_at_zero_m, slot.rod_frame_offset_m,
+                      slot.body);
+  const EmlaBodies probe = emlaBodies(g, slot.stroke_m, 0, 0, slot.body);
+  return emlaBodies(g, slot.stroke_m, probe.min_pin_length_m, 0, slot.body);
+}
+
+double finiteOrInf(double u) {
+  return std::isfinite(u) ? u : std::numeric_limits<double>::infinity();
+}
+
+// One load-independent check of step 1: its name, utilisation and verdict.
+struct ScreenCheck {
+  const char* name = "";
+  double utilisation = 0;
+  bool pass = true;
+};
+
+// The motion's load-independent duty of one actuator: its rod speed and stroke, no force.
+struct SpeedDuty {
+  std::vector<double> zero, stroke;
+  ScrewDuty duty;
+  double peak_speed_m_s = 0;
+};
+
+SpeedDuty speedDuty(const SelectionProblem& P, int actuator) {
+  const auto a = static_cast<std::size_t>(actuator);
+  const std::vector<double>& v = P.regressor.base.speed_m_s[a];
+  SpeedDuty d;
+  d.zero.assign(v.size(), 0.0);
+  d.stroke.resize(v.size());
+  for (std::size_t k = 0; k < v.size(); ++k) {
+    d.stroke[k] = P.motion->samples[k].q_m[actuator];
+    d.peak_speed_m_s = std::max(d.peak_speed_m_s, std::abs(v[k]));
+  }
+  d.duty = ScrewDuty{d.zero, v, d.stroke, P.regressor.base.dt_s, 0};
+  return d;
+}
+
+// Critical and nut speed of a screw: with no force the life, static load and buckling checks
+// pass, and these two are the evaluation's own (checkScrew reads only speed and stroke for them).
+std::array<ScreenCheck, 2> screwSpeedChecks(const SelectionProblem& P, int actuator,
+                                            const ScrewEntry& screw, const SpeedDuty& d) {
+  ScrewMounting m = P.slots[static_cast<std::size_t>(actuator)].mounting;
+  m.unsupported_length_at_zero_stroke_m = screw.nut_length_m;
+  const ScrewCheck c = checkScrew(screwLimits(screw), m, d.duty, P.required_life_h);
+  std::array<ScreenCheck, 2> out;
+  std::size_t i = 0;
+  for (const PartLimit l : {PartLimit::ScrewCriticalSpeed, PartLimit::ScrewNutSpeed}) {
+    const PartCheck& p = c.check(l);
+    out[i++] = {partLimitName(l), finiteOrInf(p.utilisation_percent), p.pass};
+  }
+  return out;
+}
+
+ScreenCheck gearheadSpeedCheck(const GearheadEntry& g, const ScrewEntry& s, const SpeedDuty& d) {
+  const GearheadCheck c = checkGearhead(gearheadLimits(g), screwLimits(s), d.duty);
+  const PartCheck& p = c.check(PartLimit::GearheadInputSpeed);
+  return {partLimitName(PartLimit::GearheadInputSpeed), finiteOrInf(p.utilisation_percent), p.pass};
+}
+
+// The fit and the motor's speed (the sizing's speed check: peak load speed against
+// w_max / (motor speed per load speed)), which need the assembled EMLA. Also the EMLA's mass.
+std::array<ScreenCheck, 2> assemblyChecks(const SelectionProblem& P, int actuator,
+                                          const EmlaParts& parts, const SpeedDuty& d,
+                                          double& mass_kg) {
+  const ActuatorSlot& slot = P.slots[static_cast<std::size_t>(actuator)];
+  const EmlaBodies bodies = searchSlotBodies(slot, partsGeometry(parts));
+  mass_kg = emlaMass_kg(parts, bodies);
+  std::array<ScreenCheck, 2> out;
+  const bool fits = bodies.rod_tube_length_m >= bodies.travel_m;
+  out[0] = {"fit",
+            slot.barrel_body >= 0
+                ? finiteOrInf(100 * bodies.min_pin_length_m / slot.pin_length_at_zero_m)
+                : 0.0,
+            fits};
+  if (!fits) {
+    out[1] = {study::limitName(study::Limit::Speed), 0, true};  // not assembled: no bound
+    return out;
+  }
+  const emla::EmlaParams e = assembleEmla(slot.base, parts, bodies, slot.body, P.assembly);
+  study::LimitCheck speed;
+  speed.required = d.peak_speed_m_s;
+  speed.available = e.motor.max_speed_rad_s / e.motorPerLoad_rad_m();
+  study::judge(speed);
+  out[1] = {study::limitName(study::Limit::Speed), finiteOrInf(speed.utilisation_percent),
+            speed.pass};
+  return out;
+}
+
+ScreenResult combine(const std::string& actuator, std::initializer_list<const ScreenCheck*> cs) {
+  ScreenResult r;
+  double worst_failing = -1;
+  for (const ScreenCheck* c : cs) {
+    r.utilisation_percent = std::max(r.utilisation_percent, c->utilisation);
+    if (!c->pass && c->utilisation > worst_failing) {
+      worst_failing = c->utilisation;
+      r.pass = false;
+      r.reason = actuator + ": " + c->name;
+    }
+  }
+  return r;
+}
+
+EmlaParts catalogueParts(const Catalogue& cat, const PartChoice& c) {
+  return {&cat.motors.at(c.motor), &cat.gearheads.at(c.gearhead), &cat.screws.at(c.screw)};
+}
+
+}  // namespace
+
+ScreenResult screenOption(const SelectionProblem& P, const Catalogue& cat, int actuator,
+                          const PartChoice& choice) {
+  const EmlaParts parts = catalogueParts(cat, choice);
+  const SpeedDuty d = speedDuty(P, actuator);
+  const auto screw = screwSpeedChecks(P, actuator, *parts.screw, d);
+  const ScreenCheck gear = gearheadSpeedCheck(*parts.gearhead, *parts.screw, d);
+  double mass = 0;
+  const auto assembly = assemblyChecks(P, actuator, parts, d, mass);
+  return combine(P.slots[static_cast<std::size_t>(actuator)].base.name,
+                 {&assembly[0], &assembly[1], &gear, &screw[0], &screw[1]});
+}
+
+namespace {
+
+using Options = std::vector<std::size_t>;  // one option index per actuator of a set
+
+// A group's combination (or a whole design): its options, the additive objectives of each of
+// its actuators (energy, mass, price), its objective values, its binding.
+struct Point {
+  Options opt;
+  std::vector<std::array<double, 3>> parts;
+  std::vector<double> values;
+};
+
+bool pointLess(const Point& a, const Point& b) {
+  if (a.values != b.values) return a.values < b.values;
+  return a.opt < b.opt;
+}
+
+// The non-dominated set, keeping points of equal values (ties are resolved at the end).
+void insertFront(std::vector<Point>& front, const Point& p) {
+  for (const Point& q : front)
+    if (q.opt == p.opt || dominates(q.values, p.values)) return;
+  std::erase_if(front, [&p](const Point& q) { return dominates(p.values, q.values); });
+  front.push_back(p);
+}
+
+// The `keep` best by pointLess, sorted.
+void insertRanked(std::vector<Point>& ranked, const Point& p, std::size_t keep) {
+  if (keep == 0) return;
+  if (ranked.size() == keep && !pointLess(p, ranked.back())) return;
+  for (const Point& q : ranked)
+    if (q.opt == p.opt) return;
+  ranked.insert(std::upper_bound(ranked.begin(), ranked.end(), p, pointLess), p);
+  if (ranked.size() > keep) ranked.pop_back();
+}
+
+// The highest utilisation over the checks of `members`, with evaluateCandidate's rule (in
+// actuator order, the first of equal utilisations).
+void considerCheck(std::string& binding, double& u, const std::string& actuator, const char* name,
+                   double utilisation) {
+  const double v = finiteOrInf(utilisation);
+  if (binding.empty() || v > u) {
+    binding = actuator + ": " + name;
+    u = v;
+  }
+}
+
+void groupBinding(const SelectionProblem& P, const CandidateEvaluation& c,
+                  const std::vector<int>& members, std::string& binding, double& u) {
+  binding.clear();
+  u = 0;
+  for (const int m : members) {
+    const auto i = static_cast<std::size_t>(m);
+    const ActuatorEvaluation& e = c.actuators[i];
+    const std::string& name = e.emla.name;
+    if (P.slots[i].barrel_body >= 0)
+      considerCheck(binding, u, name, "fit",
+                    100 * e.bodies.min_pin_length_m / P.slots[i].pin_length_at_zero_m);
+    for (const study::Limit l : study::kLimits)
+      considerCheck(binding, u, name, study::limitName(l), e.sizing.check(l).utilisation_percent);
+    for (const PartCheck& p : e.gearhead.checks)
+      considerCheck(binding, u, name, partLimitName(p.limit), p.utilisation_percent);
+    for (const PartCheck& p : e.screw.checks)
+      considerCheck(binding, u, name, partLimitName(p.limit), p.utilisation_percent);
+  }
+}
+
+double additive(const std::array<double, 3>& parts, Objective o) {
+  return o == Objective::Energy ? parts[0] : o == Objective::Mass ? parts[1] : parts[2];
+}
+
+class Search {
+ public:
+  Search(const SelectionProblem& P, const Catalogue& cat, const ExhaustiveOptions& o)
+      : P_(P), cat_(cat), o_(o), n_(P.slots.size()) {
+    G_ = cat.gearheads.size();
+    S_ = cat.screws.size();
+    per_actuator_ = static_cast<std::uint64_t>(cat.motors.size() * G_ * S_);
+    peak_dc_ = std::find(o.objectives.begin(), o.objectives.end(), Objective::PeakDcPower) !=
+               o.objectives.end();
+  }
+
+  ExhaustiveResult run() {
+    screen();
+    std::vector<std::vector<int>> groups = couplingGroups(P_);
+    if (peak_dc_ && groups.size() > 1) {  // the peak of a sum couples every actuator
+      std::vector<int> all(n_);
+      std::iota(all.begin(), all.end(), 0);
+      groups = {all};
+    }
+    filler_.resize(n_);
+    for (std::size_t a = 0; a < n_; ++a)
+      filler_[a] = survivors_[a].empty() ? 0 : survivors_[a].front();
+    group_points_.resize(groups.size());
+    R_.groups.reserve(groups.size());  // GroupState::stats points into it
+    for (std::size_t g = 0; g < groups.size(); ++g) searchGroup(g, groups[g]);
+    combineGroups(groups);
+    return std::move(R_);
+  }
+
+ private:
+  PartChoice decode(std::size_t i) const { return {i / (G_ * S_), (i / S_) % G_, i % S_}; }
+
+  // Step 1, with the per-screw and per-(gearhead, screw) checks computed once.
+  void screen() {
+    R_.options.assign(n_, per_actuator_);
+    R_.screened.assign(n_, 0);
+    R_.designs = std::pow(static_cast<double>(per_actuator_), static_cast<double>(n_));
+    survivors_.assign(n_, {});
+    screened_out_.assign(n_, {});
+    lightest_.assign(n_, 0);
+    for (std::size_t a = 0; a < n_; ++a) {
+      const int act = static_cast<int>(a);
+      const std::string& name = P_.slots[a].base.name;
+      const SpeedDuty d = speedDuty(P_, act);
+      std::vector<std::array<ScreenCheck, 2>> screw(S_);
+      for (std::size_t s = 0; s < S_; ++s) screw[s] = screwSpeedChecks(P_, act, cat_.screws[s], d);
+      std::vector<ScreenCheck> gear(G_ * S_);
+      for (std::size_t g = 0; g < G_; ++g)
+        for (std::size_t s = 0; s < S_; ++s)
+          gear[g * S_ + s] = gearheadSpeedCheck(cat_.gearheads[g], cat_.screws[s], d);
+      double lightest = std::numeric_limits<double>::infinity();
+      for (std::size_t i = 0; i < per_actuator_; ++i) {
+        const PartChoice c = decode(i);
+        double mass = 0;
+        const auto assembly = assemblyChecks(P_, act, catalogueParts(cat_, c), d, mass);
+        const std::size_t gs = c.gearhead * S_ + c.screw;
+        const ScreenResult r = combine(
+            name, {&assembly[0], &assembly[1], &gear[gs], &screw[c.screw][0], &screw[c.screw][1]});
+        if (!o_.screen || r.pass) {
+          survivors_[a].push_back(i);
+          if (mass < lightest) {
+            lightest = mass;
+            lightest_[a] = i;
+          }
+        } else {
+          screened_out_[a].push_back({i, r.utilisation_percent});
+          ++R_.pruned[r.reason];
+        }
+      }
+      // An actuator whose every option fails keeps them all, so that the closest is named.
+      if (survivors_[a].empty()) {
+        for (const auto& [i, u] : screened_out_[a]) survivors_[a].push_back(i);
+        lightest_[a] = survivors_[a].front();
+        for (auto& [reason, count] : R_.pruned)
+          if (reason.starts_with(name + ": ")) count = 0;
+        std::erase_if(R_.pruned, [](const auto& kv) { return kv.second == 0; });
+        screened_out_[a].clear();
+      }
+      R_.screened[a] = survivors_[a].size();
+    }
+  }
+
+  struct GroupState {
+    std::vector<int> members;
+    std::vector<Point> front, ranked;
+    bool has_closest = false;
+    Point closest;
+    double closest_u = std::numeric_limits<double>::infinity();
+    ExhaustiveResult::Group* stats = nullptr;
+  };
+
+  void evaluate(GroupState& g, const Options& opt) {
+    checkCancelled(o_.check);
+    std::vector<EmlaParts> parts(n_);
+    for (std::size_t a = 0; a < n_; ++a) parts[a] = catalogueParts(cat_, decode(filler_[a]));
+    for (std::size_t m = 0; m < g.members.size(); ++m)
+      parts[static_cast<std::size_t>(g.members[m])] = catalogueParts(cat_, decode(opt[m]));
+    const CandidateEvaluation c = evaluateCandidate(P_, parts);
+    Point p;
+    p.opt = opt;
+    bool feasible = true;
+    for (const int m : g.members) {
+      const ActuatorEvaluation& e = c.actuators[static_cast<std::size_t>(m)];
+      feasible = feasible && e.pass();
+      p.parts.push_back({e.summary.energy_J, e.mass_kg, e.price_EUR});
+    }
+    // Sums in actuator order, as evaluateCandidate's (the whole machine's are then equal).
+    for (const Objective o : o_.objectives) {
+      double v = 0;
+      if (o == Objective::PeakDcPower)
+        v = c.peak_dc_power_W;  // only when the group is the whole machine
+      else
+        for (const auto& part : p.parts) v += additive(part, o);
+      p.values.push_back(v);
+    }
+    std::string binding;
+    double u = 0;
+    groupBinding(P_, c, g.members, binding, u);
+    ++g.stats->evaluated;
+    ++R_.evaluated;
+    if (u < g.closest_u || !g.has_closest) {
+      g.has_closest = true;
+      g.closest_u = u;
+      g.closest = p;
+    }
+    if (!feasible) {
+      ++R_.rejected[binding];
+      return;
+    }
+    ++g.stats->feasible;
+    ++R_.feasible;
+    insertFront(g.front, p);
+    insertRanked(g.ranked, p, o_.keep);
+  }
+
+  // The product of lists[m] over the members, in lexicographic order; skip(opt) leaves one out.
+  template <class Skip>
+  void enumerate(GroupState& g, const std::vector<std::vector<std::size_t>>& lists, Skip skip) {
+    for (const auto& l : lists)
+      if (l.empty()) return;
+    std::vector<std::size_t> idx(lists.size(), 0);
+    Options opt(lists.size());
+    while (true) {
+      for (std::size_t m = 0; m < lists.size(); ++m) opt[m] = lists[m][idx[m]];
+      if (!skip(opt)) evaluate(g, opt);
+      std::size_t m = lists.size();
+      while (m > 0) {
+        --m;
+        if (++idx[m] < lists[m].size()) break;
+        idx[m] = 0;
+        if (m == 0) return;
+      }
+    }
+  }
+
+  void fixedPoint(GroupState& g) {
+    const std::size_t k = g.members.size();
+    std::vector<Options> contexts(1, Options(k));
+    for (std::size_t m = 0; m < k; ++m)
+      contexts[0][m] = lightest_[static_cast<std::size_t>(g.members[m])];
+    g.stats->converged = false;
+    for (std::size_t it = 1; it <= o_.max_iterations; ++it) {
+      g.stats->iterations = it;
+      for (const Options& ctx : contexts) {
+        evaluate(g, ctx);
+        for (std::size_t m = 0; m < k; ++m)
+          for (const std::size_t o : survivors_[static_cast<std::size_t>(g.members[m])]) {
+            if (o == ctx[m]) continue;
+            Options opt = ctx;
+            opt[m] = o;
+            evaluate(g, opt);
+          }
+      }
+      std::vector<Options> next;
+      for (const Point& p : g.front) next.push_back(p.opt);
+      for (const Point& p : g.ranked) next.push_back(p.opt);
+      if (g.front.empty() && g.has_closest) next.push_back(g.closest.opt);
+      std::sort(next.begin(), next.end());
+      next.erase(std::unique(next.begin(), next.end()), next.end());
+      if (next == contexts) {
+        g.stats->converged = true;
+        return;
+      }
+      contexts = std::move(next);
+    }
+  }
+
+  void searchGroup(std::size_t index, const std::vector<int>& members) {
+    ExhaustiveResult::Group stats;
+    stats.actuators = members;
+    stats.options = 1;
+    for (const int m : members)
+      stats.options *= static_cast<double>(survivors_[static_cast<std::size_t>(m)].size());
+    stats.joint = stats.options <= o_.joint_limit;
+    R_.groups.push_back(stats);
+    GroupState& g = group_points_[index];
+    g.members = members;
+    g.stats = &R_.groups.back();
+    std::vector<std::vector<std::size_t>> lists;
+    for (const int m : members) lists.push_back(survivors_[static_cast<std::size_t>(m)]);
+    if (g.stats->joint)
+      enumerate(g, lists, [](const Options&) { return false; });
+    else
+      fixedPoint(g);
+    // Nothing feasible: a screened-out option's binding utilisation is at least its screening
+    // bound, so only those below the closest found can be closer; evaluate their combinations.
+    if (g.stats->joint && g.front.empty() && g.has_closest) {
+      bool more = false;
+      std::vector<std::vector<std::size_t>> extended = lists;
+      for (std::size_t m = 0; m < members.size(); ++m) {
+        for (const auto& [i, u] : screened_out_[static_cast<std::size_t>(members[m])])
+          if (u < g.closest_u) {
+            extended[m].push_back(i);
+            more = true;
+          }
+        std::sort(extended[m].begin(), extended[m].end());
+      }
+      if (more)
+        enumerate(g, extended, [this, &members](const Options& opt) {
+          for (std::size_t m = 0; m < opt.size(); ++m) {
+            const auto& s = survivors_[static_cast<std::size_t>(members[m])];
+            if (!std::binary_search(s.begin(), s.end(), opt[m])) return false;
+          }
+          return true;  // evaluated in the first pass
+        });
+    }
+    g.stats->front = g.front.size();
+  }
+
+  // The whole machine from one point per group: the options in actuator order and the additive
+  // objectives summed in actuator order, as evaluateCandidate's.
+  Point whole(const std::vector<std::vector<int>>& groups, const std::vector<const Point*>& pick) {
+    Point w;
+    w.opt.assign(n_, 0);
+    w.parts.assign(n_, {});
+    for (std::size_t g = 0; g < groups.size(); ++g)
+      for (std::size_t m = 0; m < groups[g].size(); ++m) {
+        const auto a = static_cast<std::size_t>(groups[g][m]);
+        w.opt[a] = pick[g]->opt[m];
+        w.parts[a] = pick[g]->parts[m];
+      }
+    for (std::size_t j = 0; j < o_.objectives.size(); ++j) {
+      const Objective o = o_.objectives[j];
+      double v = 0;
+      if (o == Objective::PeakDcPower)
+        v = pick[0]->values[j];  // one group
+      else
+        for (const auto& part : w.parts) v += additive(part, o);
+      w.values.push_back(v);
+    }
+    return w;
+  }
+
+  // Calls f(pick) for every choice of one point per group from lists[g].
+  template <class F>
+  void product(const std::vector<const std::vector<Point>*>& lists, F f) {
+    for (const auto* l : lists)
+      if (l->empty()) return;
+    std::vector<std::size_t> idx(lists.size(), 0);
+    std::vector<const Point*> pick(lists.size());
+    while (true) {
+      for (std::size_t g = 0; g < lists.size(); ++g) pick[g] = &(*lists[g])[idx[g]];
+      f(pick);
+      std::size_t g = lists.size();
+      while (g > 0) {
+        --g;
+        if (++idx[g] < lists[g]->size()) break;
+        idx[g] = 0;
+        if (g == 0) return;
+      }
+    }
+  }
+
+  Design design(const Options& opt) {
+    Design d;
+    for (const std::size_t i : opt) d.choice.push_back(decode(i));
+    d.evaluation = evaluateCandidate(P_, cat_, d.choice);
+    d.objectives = objectiveValues(d.evaluation, o_.objectives);
+    ++R_.final_evaluations;
+    return d;
+  }
+
+  void combineGroups(const std::vector<std::vector<int>>& groups) {
+    std::vector<const std::vector<Point>*> fronts, ranked;
+    for (const GroupState& g : group_points_) {
+      fronts.push_back(&g.front);
+      ranked.push_back(&g.ranked);
+    }
+    // A whole design whose group part is strictly dominated within its group is strictly
+    // dominated, so the product of the groups' fronts holds every non-dominated design.
+    std::vector<Point> front;
+    product(fronts, [&](const std::vector<const Point*>& pick) {
+      insertFront(front, whole(groups, pick));
+    });
+    std::sort(front.begin(), front.end(),
+              [](const Point& a, const Point& b) { return a.opt < b.opt; });
+    std::vector<std::vector<double>> values;
+    for (const Point& p : front) values.push_back(p.values);
+    for (const std::size_t i : nonDominated(values)) R_.front.push_back(design(front[i].opt));
+    std::sort(R_.front.begin(), R_.front.end(),
+              [](const Design& a, const Design& b) { return a.objectives < b.objectives; });
+    // The lexicographic order is that of sums, so a design among the best `keep` has each
+    // group's part among that group's best `keep`.
+    std::vector<Point> best;
+    product(ranked, [&](const std::vector<const Point*>& pick) {
+      insertRanked(best, whole(groups, pick), o_.keep);
+    });
+    for (const Point& p : best) R_.ranked.push_back(design(p.opt));
+    // The binding utilisation of a whole design is the highest of its groups', lowest when each
+    // group's is.
+    std::vector<const Point*> closest;
+    for (const GroupState& g : group_points_) {
+      if (!g.has_closest) return;
+      closest.push_back(&g.closest);
+    }
+    R_.has_closest = true;
+    R_.closest = design(whole(groups, closest).opt);
+  }
+
+  const SelectionProblem& P_;
+  const Catalogue& cat_;
+  const ExhaustiveOptions& o_;
+  std::size_t n_ = 0, G_ = 0, S_ = 0;
+  std::uint64_t per_actuator_ = 0;
+  bool peak_dc_ = false;
+  std::vector<std::vector<std::size_t>> survivors_;  // option indices, ascending
+  std::vector<std::vector<std::pair<std::size_t, double>>> screened_out_;  // with their bound
+  std::vector<std::size_t> lightest_, filler_;
+  std::vector<GroupState> group_points_;
+  ExhaustiveResult R_;
+};
+
+}  // namespace
+
+ExhaustiveResult exhaustiveSearch(const SelectionProblem& problem, const Catalogue& catalogue,
+                                  const ExhaustiveOptions& options) {
+  if (options.objectives.empty())
+    throw std::invalid_argument("exhaustiveSearch: at least one objective expected");
+  if (problem.slots.empty() || catalogue.motors.empty() || catalogue.gearheads.empty() ||
+      catalogue.screws.empty())
+    return {};
+  return Search(problem, catalogue, options).run();
+}
+
+}  // namespace hdmm::selection

@@ -1,0 +1,377 @@
+// The exhaustive search against brute force: every design of the product of the per-actuator
+// options (motor x gearhead x screw of the small catalogue, on the reference crane) evaluated
+// with evaluateCandidate, its feasible designs filtered with nonDominated. The motion is the
+// reference spiral sampled every 0.25 s (the whole cycle, 101 samples) so that the brute force
+// stays fast.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <limits>
+
+#include "hdmm/io/catalogue_config.hpp"
+#include "hdmm/select/exhaustive_search.hpp"
+#include "study/reference_study.hpp"
+
+namespace hdmm::selection {
+namespace {
+
+const test::ReferenceStudy& ref() { return test::referenceStudy(); }
+
+const Catalogue& small() {
+  static const Catalogue c =
+      io::loadCatalogue(std::string(HDMM_TEST_DATA_DIR) + "/catalogue/small");
+  return c;
+}
+
+// Every 250th sample of the 1 kHz reference motion.
+const IkResult& shortMotion() {
+  static const IkResult m = [] {
+    IkResult r = ref().motion;
+    std::vector<IkSample> s;
+    for (std::size_t k = 0; k < r.samples.size(); k += 250) s.push_back(r.samples[k]);
+    r.samples = std::move(s);
+    return r;
+  }();
+  return m;
+}
+
+std::size_t optionsPerActuator(const Catalogue& c) {
+  return c.motors.size() * c.gearheads.size() * c.screws.size();
+}
+
+PartChoice decodeOption(const Catalogue& c, std::size_t i) {
+  const std::size_t g = c.gearheads.size(), s = c.screws.size();
+  return {i / (g * s), (i / s) % g, i % s};
+}
+
+bool choiceLess(const std::vector<PartChoice>& a, const std::vector<PartChoice>& b) {
+  const auto key = [](const PartChoice& c) { return std::tuple(c.motor, c.gearhead, c.screw); };
+  return std::lexicographical_compare(
+      a.begin(), a.end(), b.begin(), b.end(),
+      [&key](const PartChoice& x, const PartChoice& y) { return key(x) < key(y); });
+}
+
+bool sameChoice(const std::vector<PartChoice>& a, const std::vector<PartChoice>& b) {
+  return !choiceLess(a, b) && !choiceLess(b, a);
+}
+
+// One design of the brute force.
+struct Brute {
+  std::vector<PartChoice> choice;
+  bool feasible = false;
+  std::vector<double> values;  // every objective of kObjectives
+  double binding_u = 0;
+  std::string binding;
+};
+
+// The options left by screening, per actuator (from screenOption).
+std::vector<std::vector<std::size_t>> screenedOptions(const SelectionProblem& p,
+                                                      const Catalogue& c) {
+  std::vector<std::vector<std::size_t>> out(p.slots.size());
+  for (std::size_t a = 0; a < p.slots.size(); ++a)
+    for (std::size_t i = 0; i < optionsPerActuator(c); ++i)
+      if (screenOption(p, c, static_cast<int>(a), decodeOption(c, i)).pass) out[a].push_back(i);
+  return out;
+}
+
+// Every design of the product of `options`, actuator 0's option the outermost loop (the
+// lexicographic order of the choices).
+std::vector<Brute> bruteForce(const SelectionProblem& p, const Catalogue& c,
+                              const std::vector<std::vector<std::size_t>>& options) {
+  const std::size_t n = p.slots.size();
+  std::vector<Brute> all;
+  std::vector<std::size_t> idx(n, 0);
+  const std::vector<Objective> every(std::begin(kObjectives), std::end(kObjectives));
+  while (true) {
+    Brute b;
+    for (std::size_t a = 0; a < n; ++a) b.choice.push_back(decodeOption(c, options[a][idx[a]]));
+    const CandidateEvaluation e = evaluateCandidate(p, c, b.choice);
+    b.feasible = e.feasible();
+    b.values = objectiveValues(e, every);
+    b.binding_u = e.binding_utilisation_percent;
+    b.binding = e.binding;
+    all.push_back(std::move(b));
+    std::size_t a = n;
+    while (a > 0 && ++idx[a - 1] == options[a - 1].size()) idx[--a] = 0;
+    if (a == 0) break;
+  }
+  return all;
+}
+
+// The problem of the front tests: 100 kg and a 100 h screw life on the short motion, where the
+// small catalogue has feasible designs (at 200 kg and 10,000 h none).
+const SelectionProblem& problem() {
+  static const SelectionProblem p =
+      selectionProblem(ref().in.model, shortMotion(), ref().in.emlas, 100.0, 100.0);
+  return p;
+}
+
+// The brute force over the screened options of the small catalogue (the screening itself is
+// checked against full evaluations in ScreeningRejectsOnlyOptionsThatFailInEveryMachine).
+const std::vector<Brute>& brute() {
+  static const std::vector<Brute> b =
+      bruteForce(problem(), small(), screenedOptions(problem(), small()));
+  return b;
+}
+
+std::vector<double> pick(const std::vector<double>& every,
+                         const std::vector<Objective>& objectives) {
+  std::vector<double> v;
+  for (const Objective o : objectives)
+    v.push_back(every[static_cast<std::size_t>(
+        std::find(std::begin(kObjectives), std::end(kObjectives), o) - std::begin(kObjectives))]);
+  return v;
+}
+
+// The brute force's front: nonDominated over the feasible designs in their order.
+std::vector<const Brute*> bruteFront(const std::vector<Objective>& objectives) {
+  std::vector<const Brute*> feasible;
+  std::vector<std::vector<double>> values;
+  for (const Brute& b : brute())
+    if (b.feasible) {
+      feasible.push_back(&b);
+      values.push_back(pick(b.values, objectives));
+    }
+  std::vector<const Brute*> front;
+  for (const std::size_t i : nonDominated(values)) front.push_back(feasible[i]);
+  return front;
+}
+
+double relative(double a, double b) { return std::abs(a - b) / std::max(std::abs(b), 1e-300); }
+
+// The same designs (as sets of choices), with the same objectives to 1e-12 relative.
+void expectSameFront(const std::vector<Design>& front, const std::vector<const Brute*>& expected,
+                     const std::vector<Objective>& objectives) {
+  ASSERT_EQ(front.size(), expected.size());
+  for (const Brute* b : expected) {
+    const auto it = std::find_if(front.begin(), front.end(),
+                                 [b](const Design& d) { return sameChoice(d.choice, b->choice); });
+    ASSERT_NE(it, front.end());
+    const std::vector<double> v = pick(b->values, objectives);
+    for (std::size_t j = 0; j < v.size(); ++j) EXPECT_LT(relative(it->objectives[j], v[j]), 1e-12);
+    EXPECT_TRUE(it->evaluation.feasible());
+  }
+}
+
+const std::vector<Objective> kThree = {Objective::Energy, Objective::Mass, Objective::Price};
+
+// The dependency read from the regressor against full evaluations: a 20 kg heavier motor on
+// actuator b changes actuator a's RMS force exactly when b is among a's loads.
+TEST(ExhaustiveSearch, DependenciesFromTheRegressorMatchTheEvaluations) {
+  const auto loads = bodyLoadDependencies(problem());
+  ASSERT_EQ(loads.size(), 3u);
+  // lift <- lift, tilt; tilt <- tilt; the telescope's parts are not in the dynamics.
+  EXPECT_EQ(loads[0], (std::vector<int>{0, 1}));
+  EXPECT_EQ(loads[1], (std::vector<int>{1}));
+  EXPECT_TRUE(loads[2].empty());
+  EXPECT_EQ(couplingGroups(problem()), (std::vector<std::vector<int>>{{0, 1}, {2}}));
+
+  Catalogue heavy = small();
+  heavy.motors.push_back(heavy.motors[0]);
+  heavy.motors.back().mass_kg += 20;
+  const std::vector<PartChoice> base = {{0, 0, 1}, {0, 0, 1}, {0, 0, 1}};
+  const CandidateEvaluation e0 = evaluateCandidate(problem(), heavy, base);
+  for (int b = 0; b < 3; ++b) {
+    std::vector<PartChoice> c = base;
+    c[static_cast<std::size_t>(b)].motor = 3;
+    const CandidateEvaluation e = evaluateCandidate(problem(), heavy, c);
+    for (std::size_t a = 0; a < 3; ++a) {
+      const bool dependent = std::find(loads[a].begin(), loads[a].end(), b) != loads[a].end();
+      const double change =
+          relative(e.actuators[a].summary.rms_force_N, e0.actuators[a].summary.rms_force_N);
+      SCOPED_TRACE(std::to_string(b) + " on " + std::to_string(a));
+      if (dependent)
+        EXPECT_GT(change, 1e-6);
+      else
+        EXPECT_LT(change, 1e-14);
+    }
+  }
+}
+
+// A screened-out option fails the same check, at the same utilisation, in full evaluations with
+// two different sets of other actuators' parts: it is infeasible in every machine, so screening
+// never removes a feasible design (a fortiori one of the front).
+TEST(ExhaustiveSearch, ScreeningRejectsOnlyOptionsThatFailInEveryMachine) {
+  const std::vector<std::vector<PartChoice>> contexts = {{{0, 0, 1}, {0, 0, 1}, {0, 0, 1}},
+                                                         {{2, 1, 1}, {2, 1, 1}, {2, 1, 2}}};
+  std::size_t screened_out = 0;
+  for (int a = 0; a < 3; ++a)
+    for (std::size_t i = 0; i < optionsPerActuator(small()); ++i) {
+      const PartChoice option = decodeOption(small(), i);
+      const ScreenResult r = screenOption(problem(), small(), a, option);
+      if (r.pass) continue;
+      ++screened_out;
+      const std::string check = r.reason.substr(r.reason.find(": ") + 2);
+      for (std::vector<PartChoice> c : contexts) {
+        c[static_cast<std::size_t>(a)] = option;
+        const ActuatorEvaluation& e =
+            evaluateCandidate(problem(), small(), c).actuators[static_cast<std::size_t>(a)];
+        SCOPED_TRACE(r.reason);
+        EXPECT_FALSE(e.pass());
+        if (check == "fit") {
+          EXPECT_FALSE(e.fits);
+        } else if (check == "speed") {
+          EXPECT_FALSE(e.sizing.check(study::Limit::Speed).pass);
+          EXPECT_LT(relative(e.sizing.check(study::Limit::Speed).utilisation_percent,
+                             r.utilisation_percent),
+                    1e-12);
+        } else {
+          const PartCheck* p = nullptr;
+          for (const PartCheck& q : e.gearhead.checks)
+            if (check == partLimitName(q.limit)) p = &q;
+          for (const PartCheck& q : e.screw.checks)
+            if (check == partLimitName(q.limit)) p = &q;
+          ASSERT_NE(p, nullptr);
+          EXPECT_FALSE(p->pass);
+          EXPECT_LT(relative(p->utilisation_percent, r.utilisation_percent), 1e-12);
+        }
+      }
+    }
+  EXPECT_GT(screened_out, 0u);
+}
+
+TEST(ExhaustiveSearch, FrontAndRankingEqualTheBruteForce) {
+  ExhaustiveOptions o;
+  o.objectives = kThree;
+  o.keep = 5;
+  const ExhaustiveResult r = exhaustiveSearch(problem(), small(), o);
+  const auto expected = bruteFront(kThree);
+  ASSERT_GT(expected.size(), 1u);
+  expectSameFront(r.front, expected, kThree);
+  // The ranking: the feasible designs sorted by their objectives lexicographically.
+  std::vector<const Brute*> feasible;
+  for (const Brute& b : brute())
+    if (b.feasible) feasible.push_back(&b);
+  std::stable_sort(feasible.begin(), feasible.end(), [](const Brute* a, const Brute* b) {
+    return pick(a->values, kThree) < pick(b->values, kThree);
+  });
+  ASSERT_EQ(r.ranked.size(), 5u);
+  for (std::size_t i = 0; i < 5; ++i) {
+    EXPECT_TRUE(sameChoice(r.ranked[i].choice, feasible[i]->choice)) << i;
+    EXPECT_LT(relative(r.ranked[i].objectives[0], feasible[i]->values[0]), 1e-12);
+  }
+  // The groups were enumerated jointly: lift and tilt, then the telescope.
+  ASSERT_EQ(r.groups.size(), 2u);
+  EXPECT_TRUE(r.groups[0].joint && r.groups[1].joint);
+  // A whole design is feasible when each group's part is: the brute force's count is the
+  // product of the groups'.
+  EXPECT_EQ(r.groups[0].feasible * r.groups[1].feasible,
+            static_cast<std::uint64_t>(feasible.size()));
+  EXPECT_EQ(static_cast<double>(r.groups[0].evaluated), r.groups[0].options);
+}
+
+TEST(ExhaustiveSearch, CountsAddUp) {
+  const ExhaustiveResult r = exhaustiveSearch(problem(), small());
+  std::uint64_t rejected = 0, pruned = 0, screened = 0, options = 0;
+  for (const auto& [reason, count] : r.rejected) {
+    EXPECT_NE(reason.find(": "), std::string::npos) << reason;
+    rejected += count;
+  }
+  for (const auto& [reason, count] : r.pruned) pruned += count;
+  for (std::size_t a = 0; a < 3; ++a) {
+    screened += r.screened[a];
+    options += r.options[a];
+  }
+  EXPECT_EQ(r.feasible + rejected, r.evaluated);
+  EXPECT_EQ(screened + pruned, options);
+  EXPECT_EQ(options, 3u * 27u);
+  // Independent count of the screening: the options of each actuator that screenOption passes.
+  const auto kept = screenedOptions(problem(), small());
+  for (std::size_t a = 0; a < 3; ++a) EXPECT_EQ(r.screened[a], kept[a].size());
+  EXPECT_EQ(r.evaluated, r.groups[0].evaluated + r.groups[1].evaluated);
+  EXPECT_EQ(r.evaluated, kept[0].size() * kept[1].size() + kept[2].size());
+}
+
+// The fixed point (forced with joint_limit 0) reaches the joint enumeration's front and optimum.
+TEST(ExhaustiveSearch, FixedPointReachesTheBruteForceFront) {
+  ExhaustiveOptions o;
+  o.objectives = kThree;
+  o.joint_limit = 0;
+  o.keep = 1;  // the contexts are the front and the ranked designs
+  const ExhaustiveResult r = exhaustiveSearch(problem(), small(), o);
+  ASSERT_EQ(r.groups.size(), 2u);
+  EXPECT_FALSE(r.groups[0].joint);
+  EXPECT_TRUE(r.groups[0].converged);
+  expectSameFront(r.front, bruteFront(kThree), kThree);
+
+  o.objectives = {Objective::Energy};
+  const ExhaustiveResult e = exhaustiveSearch(problem(), small(), o);
+  const Brute* best = nullptr;
+  for (const Brute& b : brute())
+    if (b.feasible && (!best || b.values[0] < best->values[0])) best = &b;
+  ASSERT_NE(best, nullptr);
+  ASSERT_FALSE(e.ranked.empty());
+  EXPECT_LT(relative(e.ranked[0].objectives[0], best->values[0]), 1e-12);
+}
+
+// The peak DC power couples every actuator: the machine is one group, and the front still
+// equals the brute force's.
+TEST(ExhaustiveSearch, PeakDcPowerFrontEqualsTheBruteForce) {
+  const std::vector<Objective> objectives = {Objective::PeakDcPower, Objective::Price};
+  ExhaustiveOptions o;
+  o.objectives = objectives;
+  const ExhaustiveResult r = exhaustiveSearch(problem(), small(), o);
+  ASSERT_EQ(r.groups.size(), 1u);
+  EXPECT_EQ(r.groups[0].actuators.size(), 3u);
+  expectSameFront(r.front, bruteFront(objectives), objectives);
+}
+
+// The designs kept are bounded by `keep`, whatever the number of feasible designs.
+TEST(ExhaustiveSearch, KeepsAtMostTheRankedBound) {
+  ExhaustiveOptions o;
+  o.keep = 2;
+  const ExhaustiveResult r = exhaustiveSearch(problem(), small(), o);
+  EXPECT_GT(r.feasible, 2u);
+  EXPECT_EQ(r.ranked.size(), 2u);
+  EXPECT_EQ(r.final_evaluations, r.front.size() + r.ranked.size() + 1);  // + the closest
+  expectSameFront(r.front, bruteFront(kThree), kThree);
+}
+
+// Nothing feasible (a 1e9 h screw life): the closest design is the one of the lowest binding
+// utilisation of every design, screened-out options included (a catalogue of 4 options per
+// actuator, 64 designs, brute-forced whole).
+TEST(ExhaustiveSearch, NamesTheClosestWhenNothingIsFeasible) {
+  Catalogue tiny = small();
+  tiny.motors = {small().motors[2]};
+  tiny.gearheads = {small().gearheads[0], small().gearheads[1]};
+  tiny.screws = {small().screws[1], small().screws[2]};
+  const SelectionProblem p =
+      selectionProblem(ref().in.model, shortMotion(), ref().in.emlas, 100.0, 1e9);
+  const std::vector<std::vector<std::size_t>> all(3, {0, 1, 2, 3});
+  const std::vector<Brute> designs = bruteForce(p, tiny, all);
+  const Brute* closest = &designs.front();
+  for (const Brute& b : designs) {
+    EXPECT_FALSE(b.feasible);
+    if (b.binding_u < closest->binding_u) closest = &b;
+  }
+  for (const bool screen : {true, false}) {
+    ExhaustiveOptions o;
+    o.screen = screen;
+    const ExhaustiveResult r = exhaustiveSearch(p, tiny, o);
+    SCOPED_TRACE(screen);
+    EXPECT_TRUE(r.front.empty());
+    EXPECT_TRUE(r.ranked.empty());
+    EXPECT_EQ(r.feasible, 0u);
+    ASSERT_TRUE(r.has_closest);
+    EXPECT_LT(relative(r.closest.evaluation.binding_utilisation_percent, closest->binding_u),
+              1e-12);
+    EXPECT_EQ(r.closest.evaluation.binding, closest->binding);
+    EXPECT_NE(r.closest.evaluation.binding.find("screw L10 life"), std::string::npos);
+  }
+}
+
+TEST(ExhaustiveSearch, RejectsNoObjectivesAndCancels) {
+  ExhaustiveOptions o;
+  o.objectives.clear();
+  EXPECT_THROW(exhaustiveSearch(problem(), small(), o), std::invalid_argument);
+  ExhaustiveOptions c;
+  int calls = 0;
+  c.check = [&calls] {
+    if (++calls == 3) throw std::runtime_error("cancelled");
+  };
+  EXPECT_THROW(exhaustiveSearch(problem(), small(), c), std::runtime_error);
+  EXPECT_EQ(calls, 3);
+}
+
+}  // namespace
+}  // namespace hdmm::selection
