@@ -6,9 +6,13 @@
 // below the direct route.
 #include <benchmark/benchmark.h>
 
+#include <chrono>
+#include <cstdio>
+
 #include "hdmm/io/catalogue_config.hpp"
 #include "hdmm/io/study_config.hpp"
 #include "hdmm/select/candidate.hpp"
+#include "hdmm/select/exhaustive_search.hpp"
 
 namespace {
 
@@ -66,5 +70,66 @@ void BM_CandidateDirectRoute(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_CandidateDirectRoute)->Unit(benchmark::kMillisecond);
+
+// The exhaustive search of catalogues/sample on the reference problem at 200 kg (the full duty).
+// Counters: the options per actuator, those left by screening, the evaluations of the joint
+// enumeration (the sum over the groups of the product of their options) and of the search.
+// When that joint count at the measured cost of one candidate exceeds kBudget_s, the search is
+// not run and the benchmark reports the plan and the estimate instead (as its error message).
+const hdmm::selection::Catalogue& sampleCatalogue() {
+  static const hdmm::selection::Catalogue c =
+      hdmm::io::loadCatalogue(std::string(HDMM_CONFIG_DIR) + "/../catalogues/sample");
+  return c;
+}
+
+void BM_ExhaustiveSampleScreen(benchmark::State& state) {
+  const Selection& s = selection();
+  hdmm::selection::ExhaustiveOptions o;
+  o.plan_only = true;
+  hdmm::selection::ExhaustiveResult plan;
+  for (auto _ : state) plan = hdmm::selection::exhaustiveSearch(s.problem, sampleCatalogue(), o);
+  double joint = 0;
+  for (const auto& g : plan.groups) joint += g.options;
+  state.counters["options"] = static_cast<double>(plan.options.at(0));
+  for (std::size_t a = 0; a < plan.screened.size(); ++a)
+    state.counters["screened_" + std::to_string(a)] = static_cast<double>(plan.screened[a]);
+  state.counters["joint_evaluations"] = joint;
+}
+BENCHMARK(BM_ExhaustiveSampleScreen)->Unit(benchmark::kMillisecond)->Iterations(1);
+
+void BM_ExhaustiveSample(benchmark::State& state) {
+  constexpr double kBudget_s = 600;
+  const Selection& s = selection();
+  hdmm::selection::ExhaustiveOptions o;
+  o.plan_only = true;
+  const auto plan = hdmm::selection::exhaustiveSearch(s.problem, sampleCatalogue(), o);
+  double joint = 0;
+  for (const auto& g : plan.groups) joint += g.options;
+  const auto t0 = std::chrono::steady_clock::now();
+  benchmark::DoNotOptimize(hdmm::selection::evaluateCandidate(s.problem, s.catalogue, s.design));
+  const double candidate_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  state.counters["joint_evaluations"] = joint;
+  state.counters["candidate_ms"] = 1e3 * candidate_s;
+  if (joint * candidate_s > kBudget_s) {
+    char why[200];
+    std::snprintf(why, sizeof why,
+                  "not run: %.0f evaluations at %.1f ms each, about %.0f s on one core", joint,
+                  1e3 * candidate_s, joint * candidate_s);
+    state.SkipWithError(why);
+    for (auto _ : state) {
+    }
+    return;
+  }
+  hdmm::selection::ExhaustiveResult r;
+  for (auto _ : state) {
+    r = hdmm::selection::exhaustiveSearch(s.problem, sampleCatalogue(), {});
+    benchmark::DoNotOptimize(r.front.data());
+  }
+  state.counters["evaluated"] = static_cast<double>(r.evaluated);
+  state.counters["feasible"] = static_cast<double>(r.feasible);
+  state.counters["front"] = static_cast<double>(r.front.size());
+}
+BENCHMARK(BM_ExhaustiveSample)->Unit(benchmark::kSecond)->Iterations(1);
 
 }  // namespace

@@ -271,6 +271,10 @@ class Search {
       filler_[a] = survivors_[a].empty() ? 0 : survivors_[a].front();
     group_points_.resize(groups.size());
     R_.groups.reserve(groups.size());  // GroupState::stats points into it
+    if (o_.plan_only) {
+      for (const auto& members : groups) R_.groups.push_back(groupStats(members));
+      return std::move(R_);
+    }
     for (std::size_t g = 0; g < groups.size(); ++g) searchGroup(g, groups[g]);
     combineGroups(groups);
     return std::move(R_);
@@ -434,14 +438,18 @@ class Search {
     }
   }
 
-  void searchGroup(std::size_t index, const std::vector<int>& members) {
+  ExhaustiveResult::Group groupStats(const std::vector<int>& members) const {
     ExhaustiveResult::Group stats;
     stats.actuators = members;
     stats.options = 1;
     for (const int m : members)
       stats.options *= static_cast<double>(survivors_[static_cast<std::size_t>(m)].size());
     stats.joint = stats.options <= o_.joint_limit;
-    R_.groups.push_back(stats);
+    return stats;
+  }
+
+  void searchGroup(std::size_t index, const std::vector<int>& members) {
+    R_.groups.push_back(groupStats(members));
     GroupState& g = group_points_[index];
     g.members = members;
     g.stats = &R_.groups.back();

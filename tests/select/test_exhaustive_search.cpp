@@ -280,6 +280,17 @@ TEST(ExhaustiveSearch, CountsAddUp) {
   for (std::size_t a = 0; a < 3; ++a) EXPECT_EQ(r.screened[a], kept[a].size());
   EXPECT_EQ(r.evaluated, r.groups[0].evaluated + r.groups[1].evaluated);
   EXPECT_EQ(r.evaluated, kept[0].size() * kept[1].size() + kept[2].size());
+  // The plan: the same screening and groups, nothing evaluated.
+  ExhaustiveOptions o;
+  o.plan_only = true;
+  const ExhaustiveResult plan = exhaustiveSearch(problem(), small(), o);
+  EXPECT_EQ(plan.evaluated, 0u);
+  EXPECT_EQ(plan.screened, r.screened);
+  EXPECT_EQ(plan.pruned, r.pruned);
+  ASSERT_EQ(plan.groups.size(), 2u);
+  EXPECT_EQ(plan.groups[0].options, static_cast<double>(kept[0].size() * kept[1].size()));
+  EXPECT_EQ(plan.groups[1].options, static_cast<double>(kept[2].size()));
+  EXPECT_TRUE(plan.front.empty() && !plan.has_closest);
 }
 
 // The fixed point (forced with joint_limit 0) reaches the joint enumeration's front and optimum.

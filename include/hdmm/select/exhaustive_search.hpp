@@ -43,7 +43,10 @@ struct ExhaustiveOptions {
   double joint_limit = 1e6;
   std::size_t max_iterations = 20;  // of a fixed point
   bool screen = true;               // step 1; false evaluates every option
-  CancellationCheck check;          // called before every evaluation
+  // Steps 1 and 2 only: the screening counts and the groups with their options, no evaluation
+  // (to see what a search would cost before running it).
+  bool plan_only = false;
+  CancellationCheck check;  // called before every evaluation
 };
 
 // One machine design and its full evaluation.
