@@ -212,37 +212,6 @@ void insertRanked(std::vector<Point>& ranked, const Point& p, std::size_t keep) 
   if (ranked.size() > keep) ranked.pop_back();
 }
 
-// The highest utilisation over the checks of `members`, with evaluateCandidate's rule (in
-// actuator order, the first of equal utilisations).
-void considerCheck(std::string& binding, double& u, const std::string& actuator, const char* name,
-                   double utilisation) {
-  const double v = finiteOrInf(utilisation);
-  if (binding.empty() || v > u) {
-    binding = actuator + ": " + name;
-    u = v;
-  }
-}
-
-void groupBinding(const SelectionProblem& P, const CandidateEvaluation& c,
-                  const std::vector<int>& members, std::string& binding, double& u) {
-  binding.clear();
-  u = 0;
-  for (const int m : members) {
-    const auto i = static_cast<std::size_t>(m);
-    const ActuatorEvaluation& e = c.actuators[i];
-    const std::string& name = e.emla.name;
-    if (P.slots[i].barrel_body >= 0)
-      considerCheck(binding, u, name, "fit",
-                    100 * e.bodies.min_pin_length_m / P.slots[i].pin_length_at_zero_m);
-    for (const study::Limit l : study::kLimits)
-      considerCheck(binding, u, name, study::limitName(l), e.sizing.check(l).utilisation_percent);
-    for (const PartCheck& p : e.gearhead.checks)
-      considerCheck(binding, u, name, partLimitName(p.limit), p.utilisation_percent);
-    for (const PartCheck& p : e.screw.checks)
-      considerCheck(binding, u, name, partLimitName(p.limit), p.utilisation_percent);
-  }
-}
-
 double additive(const std::array<double, 3>& parts, Objective o) {
   return o == Objective::Energy ? parts[0] : o == Objective::Mass ? parts[1] : parts[2];
 }
@@ -250,7 +219,7 @@ double additive(const std::array<double, 3>& parts, Objective o) {
 class Search {
  public:
   Search(const SelectionProblem& P, const Catalogue& cat, const ExhaustiveOptions& o)
-      : P_(P), cat_(cat), o_(o), n_(P.slots.size()) {
+      : P_(P), cat_(cat), o_(o), n_(P.slots.size()), sub_(P) {
     G_ = cat.gearheads.size();
     S_ = cat.screws.size();
     per_actuator_ = static_cast<std::uint64_t>(cat.motors.size() * G_ * S_);
@@ -266,9 +235,7 @@ class Search {
       std::iota(all.begin(), all.end(), 0);
       groups = {all};
     }
-    filler_.resize(n_);
-    for (std::size_t a = 0; a < n_; ++a)
-      filler_[a] = survivors_[a].empty() ? 0 : survivors_[a].front();
+    loads_ = bodyLoadDependencies(P_);
     group_points_.resize(groups.size());
     R_.groups.reserve(groups.size());  // GroupState::stats points into it
     if (o_.plan_only) {
@@ -342,21 +309,25 @@ class Search {
     ExhaustiveResult::Group* stats = nullptr;
   };
 
-  void evaluate(GroupState& g, const Options& opt) {
+  CandidateEvaluation evaluateOn(const std::vector<int>& members, const Options& opt) {
     checkCancelled(o_.check);
-    std::vector<EmlaParts> parts(n_);
-    for (std::size_t a = 0; a < n_; ++a) parts[a] = catalogueParts(cat_, decode(filler_[a]));
-    for (std::size_t m = 0; m < g.members.size(); ++m)
-      parts[static_cast<std::size_t>(g.members[m])] = catalogueParts(cat_, decode(opt[m]));
-    const CandidateEvaluation c = evaluateCandidate(P_, parts);
+    if (members != sub_members_) {
+      sub_members_ = members;
+      sub_.slots.clear();
+      for (const int m : members) sub_.slots.push_back(P_.slots[static_cast<std::size_t>(m)]);
+    }
+    std::vector<EmlaParts> parts;
+    for (const std::size_t o : opt) parts.push_back(catalogueParts(cat_, decode(o)));
+    ++R_.evaluated;
+    return evaluateCandidate(sub_, parts);
+  }
+
+  void evaluate(GroupState& g, const Options& opt) {
+    const CandidateEvaluation c = evaluateOn(g.members, opt);
     Point p;
     p.opt = opt;
-    bool feasible = true;
-    for (const int m : g.members) {
-      const ActuatorEvaluation& e = c.actuators[static_cast<std::size_t>(m)];
-      feasible = feasible && e.pass();
+    for (const ActuatorEvaluation& e : c.actuators)
       p.parts.push_back({e.summary.energy_J, e.mass_kg, e.price_EUR});
-    }
     // Sums in actuator order, as evaluateCandidate's (the whole machine's are then equal).
     for (const Objective o : o_.objectives) {
       double v = 0;
@@ -366,18 +337,15 @@ class Search {
         for (const auto& part : p.parts) v += additive(part, o);
       p.values.push_back(v);
     }
-    std::string binding;
-    double u = 0;
-    groupBinding(P_, c, g.members, binding, u);
+    const double u = c.binding_utilisation_percent;
     ++g.stats->evaluated;
-    ++R_.evaluated;
     if (u < g.closest_u || !g.has_closest) {
       g.has_closest = true;
       g.closest_u = u;
       g.closest = p;
     }
-    if (!feasible) {
-      ++R_.rejected[binding];
+    if (!c.feasible()) {
+      ++R_.rejected[c.binding];
       return;
     }
     ++g.stats->feasible;
@@ -406,18 +374,23 @@ class Search {
     }
   }
 
-  void fixedPoint(GroupState& g) {
+  void fixedPoint(GroupState& g, const std::vector<std::vector<std::size_t>>& lists) {
     const std::size_t k = g.members.size();
+    for (const auto& l : lists)
+      if (l.empty()) return;
     std::vector<Options> contexts(1, Options(k));
-    for (std::size_t m = 0; m < k; ++m)
-      contexts[0][m] = lightest_[static_cast<std::size_t>(g.members[m])];
+    for (std::size_t m = 0; m < k; ++m) {
+      const std::size_t light = lightest_[static_cast<std::size_t>(g.members[m])];
+      contexts[0][m] =
+          std::binary_search(lists[m].begin(), lists[m].end(), light) ? light : lists[m].front();
+    }
     g.stats->converged = false;
     for (std::size_t it = 1; it <= o_.max_iterations; ++it) {
       g.stats->iterations = it;
       for (const Options& ctx : contexts) {
         evaluate(g, ctx);
         for (std::size_t m = 0; m < k; ++m)
-          for (const std::size_t o : survivors_[static_cast<std::size_t>(g.members[m])]) {
+          for (const std::size_t o : lists[m]) {
             if (o == ctx[m]) continue;
             Options opt = ctx;
             opt[m] = o;
@@ -444,44 +417,101 @@ class Search {
     stats.options = 1;
     for (const int m : members)
       stats.options *= static_cast<double>(survivors_[static_cast<std::size_t>(m)].size());
+    stats.paired = stats.options;  // an upper bound until the members are judged alone
     stats.joint = stats.options <= o_.joint_limit;
     return stats;
   }
+
+  // No other actuator's bodies load actuator a.
+  bool selfContained(int a) const {
+    for (const int b : loads_[static_cast<std::size_t>(a)])
+      if (b != a) return false;
+    return true;
+  }
+
+  // An option with a lower bound of its binding utilisation in any combination; `first`: among
+  // the options of the first pass.
+  struct Candidate {
+    std::size_t opt = 0;
+    double bound = 0;
+    bool first = false;
+  };
 
   void searchGroup(std::size_t index, const std::vector<int>& members) {
     R_.groups.push_back(groupStats(members));
     GroupState& g = group_points_[index];
     g.members = members;
     g.stats = &R_.groups.back();
-    std::vector<std::vector<std::size_t>> lists;
-    for (const int m : members) lists.push_back(survivors_[static_cast<std::size_t>(m)]);
+    const std::size_t k = members.size();
+    std::vector<std::vector<std::size_t>> lists(k);
+    std::vector<std::vector<Candidate>> all(k);
+    for (std::size_t m = 0; m < k; ++m) {
+      const auto a = static_cast<std::size_t>(members[m]);
+      // A self-contained member's evaluation does not depend on the others: one that fails
+      // alone fails in every combination, and its utilisation alone bounds the group's.
+      const bool alone = k > 1 && selfContained(members[m]);
+      for (const std::size_t o : survivors_[a]) {
+        double bound = 0;
+        bool pass = true;
+        if (alone) {
+          const CandidateEvaluation c = evaluateOn({members[m]}, {o});
+          ++g.stats->evaluated;
+          bound = c.binding_utilisation_percent;
+          pass = c.feasible();
+          if (pass)
+            ++R_.passed_alone;
+          else
+            ++R_.rejected[c.binding];
+        }
+        if (pass) lists[m].push_back(o);
+        all[m].push_back({o, bound, pass});
+      }
+      for (const auto& [o, u] : screened_out_[a]) all[m].push_back({o, u, false});
+      std::sort(all[m].begin(), all[m].end(),
+                [](const Candidate& x, const Candidate& y) { return x.opt < y.opt; });
+    }
+    g.stats->paired = 1;
+    for (const auto& l : lists) g.stats->paired *= static_cast<double>(l.size());
+    g.stats->joint = g.stats->paired <= o_.joint_limit;
     if (g.stats->joint)
       enumerate(g, lists, [](const Options&) { return false; });
     else
-      fixedPoint(g);
-    // Nothing feasible: a screened-out option's binding utilisation is at least its screening
-    // bound, so only those below the closest found can be closer; evaluate their combinations.
-    if (g.stats->joint && g.front.empty() && g.has_closest) {
-      bool more = false;
-      std::vector<std::vector<std::size_t>> extended = lists;
-      for (std::size_t m = 0; m < members.size(); ++m) {
-        for (const auto& [i, u] : screened_out_[static_cast<std::size_t>(members[m])])
-          if (u < g.closest_u) {
-            extended[m].push_back(i);
-            more = true;
-          }
-        std::sort(extended[m].begin(), extended[m].end());
-      }
-      if (more)
-        enumerate(g, extended, [this, &members](const Options& opt) {
-          for (std::size_t m = 0; m < opt.size(); ++m) {
-            const auto& s = survivors_[static_cast<std::size_t>(members[m])];
-            if (!std::binary_search(s.begin(), s.end(), opt[m])) return false;
-          }
-          return true;  // evaluated in the first pass
-        });
-    }
+      fixedPoint(g, lists);
+    if (g.stats->joint && g.front.empty()) closestPass(g, all);
     g.stats->front = g.front.size();
+  }
+
+  // Nothing feasible in a group: only combinations whose every option's bound is below the
+  // closest found can be closer; evaluate those the first pass left out.
+  void closestPass(GroupState& g, const std::vector<std::vector<Candidate>>& all) {
+    const std::size_t k = all.size();
+    for (const auto& l : all)
+      if (l.empty()) return;
+    if (!g.has_closest) {  // nothing paired yet: start from the lowest bounds
+      Options seed(k);
+      for (std::size_t m = 0; m < k; ++m)
+        seed[m] = std::min_element(all[m].begin(), all[m].end(), [](const auto& x, const auto& y) {
+                    return x.bound < y.bound;
+                  })->opt;
+      evaluate(g, seed);
+    }
+    std::vector<std::vector<std::size_t>> extended(k);
+    for (std::size_t m = 0; m < k; ++m)
+      for (const Candidate& c : all[m])
+        if (c.bound < g.closest_u) extended[m].push_back(c.opt);
+    const auto find = [&all](std::size_t m, std::size_t opt) {
+      return *std::lower_bound(all[m].begin(), all[m].end(), opt,
+                               [](const Candidate& c, std::size_t o) { return c.opt < o; });
+    };
+    enumerate(g, extended, [&](const Options& opt) {
+      bool first = true;
+      for (std::size_t m = 0; m < k; ++m) {
+        const Candidate c = find(m, opt[m]);
+        if (c.bound >= g.closest_u) return true;
+        first = first && c.first;
+      }
+      return first || opt == g.closest.opt;  // evaluated already
+    });
   }
 
   // The whole machine from one point per group: the options in actuator order and the additive
@@ -582,7 +612,12 @@ class Search {
   bool peak_dc_ = false;
   std::vector<std::vector<std::size_t>> survivors_;  // option indices, ascending
   std::vector<std::vector<std::pair<std::size_t, double>>> screened_out_;  // with their bound
-  std::vector<std::size_t> lightest_, filler_;
+  std::vector<std::size_t> lightest_;
+  std::vector<std::vector<int>> loads_;
+  // The problem restricted to the slots of sub_members_: a group is closed under "loads", so
+  // its actuators' evaluations are those of the whole machine, without the other groups'.
+  SelectionProblem sub_;
+  std::vector<int> sub_members_;
   std::vector<GroupState> group_points_;
   ExhaustiveResult R_;
 };

@@ -257,7 +257,9 @@ TEST(ExhaustiveSearch, FrontAndRankingEqualTheBruteForce) {
   // product of the groups'.
   EXPECT_EQ(r.groups[0].feasible * r.groups[1].feasible,
             static_cast<std::uint64_t>(feasible.size()));
-  EXPECT_EQ(static_cast<double>(r.groups[0].evaluated), r.groups[0].options);
+  // The tilt, which nothing else loads, is judged alone first; only its passing options pair.
+  EXPECT_EQ(static_cast<double>(r.groups[0].evaluated),
+            static_cast<double>(r.screened[1]) + r.groups[0].paired);
 }
 
 TEST(ExhaustiveSearch, CountsAddUp) {
@@ -272,14 +274,23 @@ TEST(ExhaustiveSearch, CountsAddUp) {
     screened += r.screened[a];
     options += r.options[a];
   }
-  EXPECT_EQ(r.feasible + rejected, r.evaluated);
+  EXPECT_EQ(r.feasible + r.passed_alone + rejected, r.evaluated);
   EXPECT_EQ(screened + pruned, options);
   EXPECT_EQ(options, 3u * 27u);
   // Independent count of the screening: the options of each actuator that screenOption passes.
   const auto kept = screenedOptions(problem(), small());
   for (std::size_t a = 0; a < 3; ++a) EXPECT_EQ(r.screened[a], kept[a].size());
   EXPECT_EQ(r.evaluated, r.groups[0].evaluated + r.groups[1].evaluated);
-  EXPECT_EQ(r.evaluated, kept[0].size() * kept[1].size() + kept[2].size());
+  // The tilt's options that pass, from full evaluations of the whole machine.
+  std::uint64_t tilt_pass = 0;
+  for (const std::size_t i : kept[1])
+    tilt_pass += evaluateCandidate(problem(), small(),
+                                   {decodeOption(small(), kept[0][0]), decodeOption(small(), i),
+                                    decodeOption(small(), kept[2][0])})
+                     .actuators[1]
+                     .pass();
+  EXPECT_EQ(r.passed_alone, tilt_pass);
+  EXPECT_EQ(r.evaluated, kept[1].size() + kept[0].size() * tilt_pass + kept[2].size());
   // The plan: the same screening and groups, nothing evaluated.
   ExhaustiveOptions o;
   o.plan_only = true;

@@ -16,9 +16,11 @@
 //      barrel or rod loads a (a non-empty regressor block Y[body][a]). The groups are the
 //      connected components of that relation; an actuator's evaluation depends only on the
 //      options of its group, so groups are searched apart.
-//   3. Within a group: joint enumeration of the product of its options when that product is at
-//      most `joint_limit`; otherwise a fixed-point iteration (not proven exact; see
-//      ExhaustiveResult::Group::converged and the test against the joint enumeration).
+//   3. Within a group: a member that no other actuator loads (the tilt) is evaluated alone
+//      first, and only its options that pass are paired. Then the joint enumeration of the
+//      product of the options when it is at most `joint_limit`; otherwise a fixed-point
+//      iteration (not proven exact; see ExhaustiveResult::Group::converged and the test against
+//      the joint enumeration).
 //   4. Across groups: energy, mass and price add up over actuators, so a group's combination
 //      strictly dominated by another of the same group is strictly dominated in every machine and
 //      is dropped; the front is the non-dominated set of the product of the groups' fronts. The
@@ -71,11 +73,14 @@ struct ExhaustiveResult {
   Design closest;
 
   struct Group {
-    std::vector<int> actuators;   // coupled through their bodies' loads
-    double options = 0;           // the product of their options after screening
-    bool joint = true;            // enumerated jointly; false: a fixed point
-    std::size_t iterations = 0;   // of the fixed point
-    bool converged = true;        // the fixed point's contexts stopped changing
+    std::vector<int> actuators;  // coupled through their bodies' loads
+    double options = 0;          // the product of their options after screening
+    // The product paired: a member that no other actuator loads is judged alone first, and only
+    // its options that pass alone are paired with the others'.
+    double paired = 0;
+    bool joint = true;           // enumerated jointly (paired <= joint_limit); false: a fixed point
+    std::size_t iterations = 0;  // of the fixed point
+    bool converged = true;       // the fixed point's contexts stopped changing
     std::uint64_t evaluated = 0;  // evaluations of the group's combinations
     std::uint64_t feasible = 0;
     std::size_t front = 0;  // the group's combinations not strictly dominated within it
@@ -86,11 +91,11 @@ struct ExhaustiveResult {
   std::vector<std::uint64_t> screened;          // per actuator: the options left by screening
   double designs = 0;                           // the product of the options: the whole space
   std::map<std::string, std::uint64_t> pruned;  // options screened out, by the failing check
-  // Evaluations (of a group's combination; the other groups' actuators take fixed options and
-  // are not judged), and those that failed, by the group's binding check ("lift: screw L10
-  // life"): evaluated = feasible + the sum of rejected. A fixed point may evaluate a
+  // Evaluations of a group's combination (its actuators only) or of a self-contained member
+  // alone, and those that failed, by their binding check ("lift: screw L10 life"):
+  // evaluated = feasible + passed_alone + the sum of rejected. A fixed point may evaluate a
   // combination more than once; each evaluation counts.
-  std::uint64_t evaluated = 0, feasible = 0;
+  std::uint64_t evaluated = 0, feasible = 0, passed_alone = 0;
   std::map<std::string, std::uint64_t> rejected;
   std::uint64_t final_evaluations = 0;  // of the designs returned, in full
 };
