@@ -72,10 +72,11 @@ void BM_CandidateDirectRoute(benchmark::State& state) {
 BENCHMARK(BM_CandidateDirectRoute)->Unit(benchmark::kMillisecond);
 
 // The exhaustive search of catalogues/sample on the reference problem at 200 kg (the full duty).
-// Counters: the options per actuator, those left by screening, the evaluations of the joint
-// enumeration (the sum over the groups of the product of their options) and of the search.
-// When that joint count at the measured cost of one candidate exceeds kBudget_s, the search is
-// not run and the benchmark reports the plan and the estimate instead (as its error message).
+// BM_ExhaustiveSampleScreen times the plan (screening, and the tilt judged alone). Counters: the
+// options per actuator, those left by screening, the evaluations alone and the combinations the
+// joint enumeration then pairs (the sum over the groups). When that count at the measured cost
+// of one whole candidate exceeds kBudget_s, BM_ExhaustiveSample does not run the search and
+// reports the count and the estimate instead (as its error message).
 const hdmm::selection::Catalogue& sampleCatalogue() {
   static const hdmm::selection::Catalogue c =
       hdmm::io::loadCatalogue(std::string(HDMM_CONFIG_DIR) + "/../catalogues/sample");
@@ -85,11 +86,13 @@ const hdmm::selection::Catalogue& sampleCatalogue() {
 void BM_ExhaustiveSampleScreen(benchmark::State& state) {
   const Selection& s = selection();
   hdmm::selection::ExhaustiveOptions o;
-  o.plan_only = true;
+  o.plan = hdmm::selection::ExhaustiveOptions::Plan::Alone;
   hdmm::selection::ExhaustiveResult plan;
   for (auto _ : state) plan = hdmm::selection::exhaustiveSearch(s.problem, sampleCatalogue(), o);
   double joint = 0;
-  for (const auto& g : plan.groups) joint += g.options;
+  for (const auto& g : plan.groups) joint += g.paired;
+  state.counters["alone_evaluations"] = static_cast<double>(plan.evaluated);
+  state.counters["passed_alone"] = static_cast<double>(plan.passed_alone);
   state.counters["options"] = static_cast<double>(plan.options.at(0));
   for (std::size_t a = 0; a < plan.screened.size(); ++a)
     state.counters["screened_" + std::to_string(a)] = static_cast<double>(plan.screened[a]);
@@ -101,10 +104,10 @@ void BM_ExhaustiveSample(benchmark::State& state) {
   constexpr double kBudget_s = 600;
   const Selection& s = selection();
   hdmm::selection::ExhaustiveOptions o;
-  o.plan_only = true;
+  o.plan = hdmm::selection::ExhaustiveOptions::Plan::Alone;
   const auto plan = hdmm::selection::exhaustiveSearch(s.problem, sampleCatalogue(), o);
   double joint = 0;
-  for (const auto& g : plan.groups) joint += g.options;
+  for (const auto& g : plan.groups) joint += g.paired;
   const auto t0 = std::chrono::steady_clock::now();
   benchmark::DoNotOptimize(hdmm::selection::evaluateCandidate(s.problem, s.catalogue, s.design));
   const double candidate_s =

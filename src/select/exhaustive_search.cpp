@@ -238,12 +238,12 @@ class Search {
     loads_ = bodyLoadDependencies(P_);
     group_points_.resize(groups.size());
     R_.groups.reserve(groups.size());  // GroupState::stats points into it
-    if (o_.plan_only) {
+    if (o_.plan == ExhaustiveOptions::Plan::Screen) {
       for (const auto& members : groups) R_.groups.push_back(groupStats(members));
       return std::move(R_);
     }
     for (std::size_t g = 0; g < groups.size(); ++g) searchGroup(g, groups[g]);
-    combineGroups(groups);
+    if (o_.plan == ExhaustiveOptions::Plan::None) combineGroups(groups);
     return std::move(R_);
   }
 
@@ -473,6 +473,7 @@ class Search {
     g.stats->paired = 1;
     for (const auto& l : lists) g.stats->paired *= static_cast<double>(l.size());
     g.stats->joint = g.stats->paired <= o_.joint_limit;
+    if (o_.plan != ExhaustiveOptions::Plan::None) return;
     if (g.stats->joint)
       enumerate(g, lists, [](const Options&) { return false; });
     else

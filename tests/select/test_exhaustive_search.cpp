@@ -293,7 +293,7 @@ TEST(ExhaustiveSearch, CountsAddUp) {
   EXPECT_EQ(r.evaluated, kept[1].size() + kept[0].size() * tilt_pass + kept[2].size());
   // The plan: the same screening and groups, nothing evaluated.
   ExhaustiveOptions o;
-  o.plan_only = true;
+  o.plan = ExhaustiveOptions::Plan::Screen;
   const ExhaustiveResult plan = exhaustiveSearch(problem(), small(), o);
   EXPECT_EQ(plan.evaluated, 0u);
   EXPECT_EQ(plan.screened, r.screened);
@@ -302,6 +302,12 @@ TEST(ExhaustiveSearch, CountsAddUp) {
   EXPECT_EQ(plan.groups[0].options, static_cast<double>(kept[0].size() * kept[1].size()));
   EXPECT_EQ(plan.groups[1].options, static_cast<double>(kept[2].size()));
   EXPECT_TRUE(plan.front.empty() && !plan.has_closest);
+  o.plan = ExhaustiveOptions::Plan::Alone;  // the tilt judged alone, nothing paired
+  const ExhaustiveResult alone = exhaustiveSearch(problem(), small(), o);
+  EXPECT_EQ(alone.evaluated, kept[1].size());
+  EXPECT_EQ(alone.passed_alone, tilt_pass);
+  EXPECT_EQ(alone.groups.at(0).paired, static_cast<double>(kept[0].size() * tilt_pass));
+  EXPECT_TRUE(alone.front.empty() && !alone.has_closest);
 }
 
 // The fixed point (forced with joint_limit 0) reaches the joint enumeration's front and optimum.

@@ -45,9 +45,11 @@ struct ExhaustiveOptions {
   double joint_limit = 1e6;
   std::size_t max_iterations = 20;  // of a fixed point
   bool screen = true;               // step 1; false evaluates every option
-  // Steps 1 and 2 only: the screening counts and the groups with their options, no evaluation
-  // (to see what a search would cost before running it).
-  bool plan_only = false;
+  // What a search would cost, before running it. Screen: steps 1 and 2 only, the screening
+  // counts and the groups with their options, no evaluation. Alone: also the members that
+  // nothing else loads judged alone (Group::paired then counts the combinations to evaluate).
+  enum class Plan { None, Screen, Alone };
+  Plan plan = Plan::None;
   CancellationCheck check;  // called before every evaluation
 };
 
