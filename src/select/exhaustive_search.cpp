@@ -483,36 +483,53 @@ class Search {
   }
 
   // Nothing feasible in a group: only combinations whose every option's bound is below the
-  // closest found can be closer; evaluate those the first pass left out.
-  void closestPass(GroupState& g, const std::vector<std::vector<Candidate>>& all) {
+  // closest found can be closer; evaluate those the first pass left out. Each list in ascending
+  // bound, the members with bounds (judged alone, or screened out) outermost, so that the
+  // closest tightens early and the rest is skipped unevaluated.
+  void closestPass(GroupState& g, std::vector<std::vector<Candidate>> all) {
     const std::size_t k = all.size();
     for (const auto& l : all)
       if (l.empty()) return;
+    const auto byBound = [](const Candidate& x, const Candidate& y) { return x.bound < y.bound; };
     if (!g.has_closest) {  // nothing paired yet: start from the lowest bounds
       Options seed(k);
       for (std::size_t m = 0; m < k; ++m)
-        seed[m] = std::min_element(all[m].begin(), all[m].end(), [](const auto& x, const auto& y) {
-                    return x.bound < y.bound;
-                  })->opt;
+        seed[m] = std::min_element(all[m].begin(), all[m].end(), byBound)->opt;
       evaluate(g, seed);
     }
-    std::vector<std::vector<std::size_t>> extended(k);
-    for (std::size_t m = 0; m < k; ++m)
-      for (const Candidate& c : all[m])
-        if (c.bound < g.closest_u) extended[m].push_back(c.opt);
-    const auto find = [&all](std::size_t m, std::size_t opt) {
-      return *std::lower_bound(all[m].begin(), all[m].end(), opt,
-                               [](const Candidate& c, std::size_t o) { return c.opt < o; });
-    };
-    enumerate(g, extended, [&](const Options& opt) {
-      bool first = true;
+    std::vector<std::size_t> order(k);
+    std::iota(order.begin(), order.end(), std::size_t{0});
+    std::vector<double> top(k, 0);
+    for (std::size_t m = 0; m < k; ++m) {
+      std::erase_if(all[m], [&g](const Candidate& c) { return c.bound >= g.closest_u; });
+      if (all[m].empty()) return;
+      std::stable_sort(all[m].begin(), all[m].end(), byBound);
+      top[m] = all[m].back().bound;
+    }
+    std::stable_sort(order.begin(), order.end(),
+                     [&top](std::size_t x, std::size_t y) { return top[x] > top[y]; });
+    std::vector<std::size_t> idx(k, 0);
+    Options opt(k);
+    while (true) {
+      bool first = true, below = true;
       for (std::size_t m = 0; m < k; ++m) {
-        const Candidate c = find(m, opt[m]);
-        if (c.bound >= g.closest_u) return true;
+        const Candidate& c = all[m][idx[m]];
+        opt[m] = c.opt;
         first = first && c.first;
+        below = below && c.bound < g.closest_u;
       }
-      return first || opt == g.closest.opt;  // evaluated already
-    });
+      if (below && !first && opt != g.closest.opt) evaluate(g, opt);
+      // The next combination, the last of `order` fastest; a list whose next bound is at or
+      // above the closest is done for this prefix.
+      std::size_t j = k;
+      while (j > 0) {
+        const std::size_t m = order[j - 1];
+        if (++idx[m] < all[m].size() && all[m][idx[m]].bound < g.closest_u) break;
+        idx[m] = 0;
+        --j;
+      }
+      if (j == 0) return;
+    }
   }
 
   // The whole machine from one point per group: the options in actuator order and the additive
