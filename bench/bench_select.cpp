@@ -75,8 +75,9 @@ BENCHMARK(BM_CandidateDirectRoute)->Unit(benchmark::kMillisecond);
 // BM_ExhaustiveSampleScreen times the plan (screening, and the tilt judged alone). Counters: the
 // options per actuator, those left by screening, the evaluations alone and the combinations the
 // joint enumeration then pairs (the sum over the groups). When that count at the measured cost
-// of one whole candidate exceeds kBudget_s, BM_ExhaustiveSample does not run the search and
-// reports the count and the estimate instead (as its error message).
+// of one whole candidate on two threads exceeds kBudget_s, BM_ExhaustiveSample does not run the
+// search and reports the count and the estimate instead (as its error message). The estimate
+// leaves out the closest pass of a group with nothing feasible.
 const hdmm::selection::Catalogue& sampleCatalogue() {
   static const hdmm::selection::Catalogue c =
       hdmm::io::loadCatalogue(std::string(HDMM_CONFIG_DIR) + "/../catalogues/sample");
@@ -124,9 +125,11 @@ void BM_ExhaustiveSample(benchmark::State& state) {
     }
     return;
   }
+  hdmm::selection::ExhaustiveOptions search;
+  search.threads = kThreads;
   hdmm::selection::ExhaustiveResult r;
   for (auto _ : state) {
-    r = hdmm::selection::exhaustiveSearch(s.problem, sampleCatalogue(), {});
+    r = hdmm::selection::exhaustiveSearch(s.problem, sampleCatalogue(), search);
     benchmark::DoNotOptimize(r.front.data());
   }
   state.counters["evaluated"] = static_cast<double>(r.evaluated);

@@ -1,10 +1,13 @@
 #include "hdmm/select/exhaustive_search.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
+#include <exception>
 #include <limits>
 #include <numeric>
 #include <stdexcept>
+#include <thread>
 
 namespace hdmm::selection {
 
@@ -219,7 +222,7 @@ double additive(const std::array<double, 3>& parts, Objective o) {
 class Search {
  public:
   Search(const SelectionProblem& P, const Catalogue& cat, const ExhaustiveOptions& o)
-      : P_(P), cat_(cat), o_(o), n_(P.slots.size()), sub_(P) {
+      : P_(P), cat_(cat), o_(o), n_(P.slots.size()) {
     G_ = cat.gearheads.size();
     S_ = cat.screws.size();
     per_actuator_ = static_cast<std::uint64_t>(cat.motors.size() * G_ * S_);
@@ -237,12 +240,20 @@ class Search {
     }
     loads_ = bodyLoadDependencies(P_);
     group_points_.resize(groups.size());
-    R_.groups.reserve(groups.size());  // GroupState::stats points into it
     if (o_.plan == ExhaustiveOptions::Plan::Screen) {
       for (const auto& members : groups) R_.groups.push_back(groupStats(members));
       return std::move(R_);
     }
+    const std::size_t threads = std::max<std::size_t>(o_.threads, 1);
+    workers_.reserve(threads);
+    for (std::size_t t = 0; t < threads; ++t) workers_.push_back({P_, {}, t == 0, 0, 0, 0, {}});
     for (std::size_t g = 0; g < groups.size(); ++g) searchGroup(g, groups[g]);
+    for (const Worker& w : workers_) {
+      R_.evaluated += w.evaluated;
+      R_.feasible += w.feasible;
+      R_.passed_alone += w.passed_alone;
+      for (const auto& [reason, count] : w.rejected) R_.rejected[reason] += count;
+    }
     if (o_.plan == ExhaustiveOptions::Plan::None) combineGroups(groups);
     return std::move(R_);
   }
@@ -306,24 +317,53 @@ class Search {
     bool has_closest = false;
     Point closest;
     double closest_u = std::numeric_limits<double>::infinity();
-    ExhaustiveResult::Group* stats = nullptr;
+    std::uint64_t evaluated = 0, feasible = 0;
+    std::size_t iterations = 0;
+    bool converged = true;
+
+    // The lowest binding utilisation, the first choice of equal ones.
+    void offerClosest(const Point& p, double u) {
+      if (!has_closest || u < closest_u || (u == closest_u && p.opt < closest.opt)) {
+        has_closest = true;
+        closest_u = u;
+        closest = p;
+      }
+    }
+    void merge(const GroupState& o, std::size_t keep) {
+      for (const Point& p : o.front) insertFront(front, p);
+      for (const Point& p : o.ranked) insertRanked(ranked, p, keep);
+      if (o.has_closest) offerClosest(o.closest, o.closest_u);
+      evaluated += o.evaluated;
+      feasible += o.feasible;
+    }
   };
 
-  CandidateEvaluation evaluateOn(const std::vector<int>& members, const Options& opt) {
-    checkCancelled(o_.check);
-    if (members != sub_members_) {
-      sub_members_ = members;
-      sub_.slots.clear();
-      for (const int m : members) sub_.slots.push_back(P_.slots[static_cast<std::size_t>(m)]);
+  // One thread's evaluations: its own restricted problem and counts.
+  struct Worker {
+    SelectionProblem sub;
+    std::vector<int> members;
+    bool checks = false;  // calls the cancellation check (the caller's thread only)
+    std::uint64_t evaluated = 0, feasible = 0, passed_alone = 0;
+    std::map<std::string, std::uint64_t> rejected;
+  };
+  struct Stopped {};  // another thread failed or was cancelled
+
+  CandidateEvaluation evaluateOn(Worker& w, const std::vector<int>& members, const Options& opt) {
+    if (w.checks) checkCancelled(o_.check);
+    if (stop_) throw Stopped{};
+    if (members != w.members) {
+      w.members = members;
+      w.sub.slots.clear();
+      for (const int m : members) w.sub.slots.push_back(P_.slots[static_cast<std::size_t>(m)]);
     }
     std::vector<EmlaParts> parts;
     for (const std::size_t o : opt) parts.push_back(catalogueParts(cat_, decode(o)));
-    ++R_.evaluated;
-    return evaluateCandidate(sub_, parts);
+    ++w.evaluated;
+    return evaluateCandidate(w.sub, parts);
   }
 
-  void evaluate(GroupState& g, const Options& opt) {
-    const CandidateEvaluation c = evaluateOn(g.members, opt);
+  void evaluate(Worker& w, GroupState& g, const Options& opt) {
+    const CandidateEvaluation c = evaluateOn(w, g.members, opt);
     Point p;
     p.opt = opt;
     for (const ActuatorEvaluation& e : c.actuators)
@@ -337,41 +377,73 @@ class Search {
         for (const auto& part : p.parts) v += additive(part, o);
       p.values.push_back(v);
     }
-    const double u = c.binding_utilisation_percent;
-    ++g.stats->evaluated;
-    if (u < g.closest_u || !g.has_closest) {
-      g.has_closest = true;
-      g.closest_u = u;
-      g.closest = p;
-    }
+    ++g.evaluated;
+    g.offerClosest(p, c.binding_utilisation_percent);
     if (!c.feasible()) {
-      ++R_.rejected[c.binding];
+      ++w.rejected[c.binding];
       return;
     }
-    ++g.stats->feasible;
-    ++R_.feasible;
+    ++g.feasible;
+    ++w.feasible;
     insertFront(g.front, p);
     insertRanked(g.ranked, p, o_.keep);
   }
 
-  // The product of lists[m] over the members, in lexicographic order; skip(opt) leaves one out.
-  template <class Skip>
-  void enumerate(GroupState& g, const std::vector<std::vector<std::size_t>>& lists, Skip skip) {
-    for (const auto& l : lists)
-      if (l.empty()) return;
-    std::vector<std::size_t> idx(lists.size(), 0);
-    Options opt(lists.size());
-    while (true) {
-      for (std::size_t m = 0; m < lists.size(); ++m) opt[m] = lists[m][idx[m]];
-      if (!skip(opt)) evaluate(g, opt);
-      std::size_t m = lists.size();
-      while (m > 0) {
-        --m;
-        if (++idx[m] < lists[m].size()) break;
-        idx[m] = 0;
-        if (m == 0) return;
-      }
+  // f(worker, begin, end) on `threads` contiguous parts of [0, n), one per worker; the first
+  // failure (the cancellation's included) stops the others and is rethrown.
+  template <class F>
+  void parallelFor(std::uint64_t n, F f) {
+    const std::size_t t = std::min<std::uint64_t>(workers_.size(), std::max<std::uint64_t>(n, 1));
+    if (t <= 1) {
+      f(workers_[0], std::uint64_t{0}, n);
+      return;
     }
+    std::vector<std::exception_ptr> errors(t);
+    std::vector<std::thread> threads;
+    const auto part = [&](std::size_t i) {
+      try {
+        f(workers_[i], n * i / t, n * (i + 1) / t);
+      } catch (const Stopped&) {
+      } catch (...) {
+        errors[i] = std::current_exception();
+        stop_ = true;
+      }
+    };
+    for (std::size_t i = 1; i < t; ++i) threads.emplace_back(part, i);
+    part(0);
+    for (std::thread& th : threads) th.join();
+    for (const std::exception_ptr& e : errors)
+      if (e) std::rethrow_exception(e);
+  }
+
+  // The product of lists[m] over the members in lexicographic order (the last member fastest),
+  // on every worker; the partial results merged into g.
+  void enumerateAll(GroupState& g, const std::vector<std::vector<std::size_t>>& lists) {
+    std::uint64_t n = 1;
+    for (const auto& l : lists) n *= l.size();
+    if (n == 0) return;
+    std::vector<GroupState> parts(workers_.size());
+    for (GroupState& p : parts) p.members = g.members;
+    parallelFor(n, [&](Worker& w, std::uint64_t begin, std::uint64_t end) {
+      GroupState& mine = parts[static_cast<std::size_t>(&w - workers_.data())];
+      const std::size_t k = lists.size();
+      std::vector<std::size_t> idx(k);
+      std::uint64_t rest = begin;
+      for (std::size_t m = k; m-- > 0;) {
+        idx[m] = static_cast<std::size_t>(rest % lists[m].size());
+        rest /= lists[m].size();
+      }
+      Options opt(k);
+      for (std::uint64_t j = begin; j < end; ++j) {
+        for (std::size_t m = 0; m < k; ++m) opt[m] = lists[m][idx[m]];
+        evaluate(w, mine, opt);
+        for (std::size_t m = k; m-- > 0;) {
+          if (++idx[m] < lists[m].size()) break;
+          idx[m] = 0;
+        }
+      }
+    });
+    for (const GroupState& p : parts) g.merge(p, o_.keep);
   }
 
   void fixedPoint(GroupState& g, const std::vector<std::vector<std::size_t>>& lists) {
@@ -384,17 +456,17 @@ class Search {
       contexts[0][m] =
           std::binary_search(lists[m].begin(), lists[m].end(), light) ? light : lists[m].front();
     }
-    g.stats->converged = false;
+    g.converged = false;
     for (std::size_t it = 1; it <= o_.max_iterations; ++it) {
-      g.stats->iterations = it;
+      g.iterations = it;
       for (const Options& ctx : contexts) {
-        evaluate(g, ctx);
+        evaluate(workers_[0], g, ctx);
         for (std::size_t m = 0; m < k; ++m)
           for (const std::size_t o : lists[m]) {
             if (o == ctx[m]) continue;
             Options opt = ctx;
             opt[m] = o;
-            evaluate(g, opt);
+            evaluate(workers_[0], g, opt);
           }
       }
       std::vector<Options> next;
@@ -404,7 +476,7 @@ class Search {
       std::sort(next.begin(), next.end());
       next.erase(std::unique(next.begin(), next.end()), next.end());
       if (next == contexts) {
-        g.stats->converged = true;
+        g.converged = true;
         return;
       }
       contexts = std::move(next);
@@ -439,47 +511,55 @@ class Search {
 
   void searchGroup(std::size_t index, const std::vector<int>& members) {
     R_.groups.push_back(groupStats(members));
+    ExhaustiveResult::Group& stats = R_.groups.back();
     GroupState& g = group_points_[index];
     g.members = members;
-    g.stats = &R_.groups.back();
     const std::size_t k = members.size();
     std::vector<std::vector<std::size_t>> lists(k);
     std::vector<std::vector<Candidate>> all(k);
     for (std::size_t m = 0; m < k; ++m) {
       const auto a = static_cast<std::size_t>(members[m]);
+      const std::vector<std::size_t>& options = survivors_[a];
+      all[m].resize(options.size());
+      for (std::size_t j = 0; j < options.size(); ++j) all[m][j] = {options[j], 0, true};
       // A self-contained member's evaluation does not depend on the others: one that fails
       // alone fails in every combination, and its utilisation alone bounds the group's.
-      const bool alone = k > 1 && selfContained(members[m]);
-      for (const std::size_t o : survivors_[a]) {
-        double bound = 0;
-        bool pass = true;
-        if (alone) {
-          const CandidateEvaluation c = evaluateOn({members[m]}, {o});
-          ++g.stats->evaluated;
-          bound = c.binding_utilisation_percent;
-          pass = c.feasible();
-          if (pass)
-            ++R_.passed_alone;
-          else
-            ++R_.rejected[c.binding];
-        }
-        if (pass) lists[m].push_back(o);
-        all[m].push_back({o, bound, pass});
+      if (k > 1 && selfContained(members[m])) {
+        const std::vector<int> alone = {members[m]};
+        parallelFor(options.size(), [&](Worker& w, std::uint64_t begin, std::uint64_t end) {
+          for (std::uint64_t j = begin; j < end; ++j) {
+            const CandidateEvaluation c = evaluateOn(w, alone, {options[j]});
+            all[m][j].bound = c.binding_utilisation_percent;
+            all[m][j].first = c.feasible();
+            if (c.feasible())
+              ++w.passed_alone;
+            else
+              ++w.rejected[c.binding];
+          }
+        });
+        g.evaluated += options.size();
       }
+      for (const Candidate& c : all[m])
+        if (c.first) lists[m].push_back(c.opt);
       for (const auto& [o, u] : screened_out_[a]) all[m].push_back({o, u, false});
       std::sort(all[m].begin(), all[m].end(),
                 [](const Candidate& x, const Candidate& y) { return x.opt < y.opt; });
     }
-    g.stats->paired = 1;
-    for (const auto& l : lists) g.stats->paired *= static_cast<double>(l.size());
-    g.stats->joint = g.stats->paired <= o_.joint_limit;
-    if (o_.plan != ExhaustiveOptions::Plan::None) return;
-    if (g.stats->joint)
-      enumerate(g, lists, [](const Options&) { return false; });
-    else
-      fixedPoint(g, lists);
-    if (g.stats->joint && g.front.empty()) closestPass(g, all);
-    g.stats->front = g.front.size();
+    stats.paired = 1;
+    for (const auto& l : lists) stats.paired *= static_cast<double>(l.size());
+    stats.joint = stats.paired <= o_.joint_limit;
+    if (o_.plan == ExhaustiveOptions::Plan::None) {
+      if (stats.joint)
+        enumerateAll(g, lists);
+      else
+        fixedPoint(g, lists);
+      if (stats.joint && g.front.empty()) closestPass(g, all);
+    }
+    stats.evaluated = g.evaluated;
+    stats.feasible = g.feasible;
+    stats.iterations = g.iterations;
+    stats.converged = g.converged;
+    stats.front = g.front.size();
   }
 
   // Nothing feasible in a group: only combinations whose every option's bound is below the
@@ -495,7 +575,7 @@ class Search {
       Options seed(k);
       for (std::size_t m = 0; m < k; ++m)
         seed[m] = std::min_element(all[m].begin(), all[m].end(), byBound)->opt;
-      evaluate(g, seed);
+      evaluate(workers_[0], g, seed);
     }
     std::vector<std::size_t> order(k);
     std::iota(order.begin(), order.end(), std::size_t{0});
@@ -518,7 +598,7 @@ class Search {
         first = first && c.first;
         below = below && c.bound < g.closest_u;
       }
-      if (below && !first && opt != g.closest.opt) evaluate(g, opt);
+      if (below && !first && opt != g.closest.opt) evaluate(workers_[0], g, opt);
       // The next combination, the last of `order` fastest; a list whose next bound is at or
       // above the closest is done for this prefix.
       std::size_t j = k;
@@ -632,10 +712,10 @@ class Search {
   std::vector<std::vector<std::pair<std::size_t, double>>> screened_out_;  // with their bound
   std::vector<std::size_t> lightest_;
   std::vector<std::vector<int>> loads_;
-  // The problem restricted to the slots of sub_members_: a group is closed under "loads", so
-  // its actuators' evaluations are those of the whole machine, without the other groups'.
-  SelectionProblem sub_;
-  std::vector<int> sub_members_;
+  // Each evaluates on the problem restricted to a group's slots: a group is closed under
+  // "loads", so its actuators' evaluations are those of the whole machine.
+  std::vector<Worker> workers_;
+  std::atomic<bool> stop_{false};
   std::vector<GroupState> group_points_;
   ExhaustiveResult R_;
 };

@@ -310,6 +310,25 @@ TEST(ExhaustiveSearch, CountsAddUp) {
   EXPECT_TRUE(alone.front.empty() && !alone.has_closest);
 }
 
+// Two threads: the same front, ranking, closest and counts as one.
+TEST(ExhaustiveSearch, TwoThreadsGiveTheSameResult) {
+  ExhaustiveOptions o;
+  o.keep = 4;
+  const ExhaustiveResult one = exhaustiveSearch(problem(), small(), o);
+  o.threads = 2;
+  const ExhaustiveResult two = exhaustiveSearch(problem(), small(), o);
+  expectSameFront(two.front, bruteFront(kThree), kThree);
+  ASSERT_EQ(two.front.size(), one.front.size());
+  ASSERT_EQ(two.ranked.size(), one.ranked.size());
+  for (std::size_t i = 0; i < one.ranked.size(); ++i)
+    EXPECT_TRUE(sameChoice(two.ranked[i].choice, one.ranked[i].choice)) << i;
+  EXPECT_TRUE(sameChoice(two.closest.choice, one.closest.choice));
+  EXPECT_EQ(two.evaluated, one.evaluated);
+  EXPECT_EQ(two.feasible, one.feasible);
+  EXPECT_EQ(two.passed_alone, one.passed_alone);
+  EXPECT_EQ(two.rejected, one.rejected);
+}
+
 // The fixed point (forced with joint_limit 0) reaches the joint enumeration's front and optimum.
 TEST(ExhaustiveSearch, FixedPointReachesTheBruteForceFront) {
   ExhaustiveOptions o;
@@ -320,6 +339,7 @@ TEST(ExhaustiveSearch, FixedPointReachesTheBruteForceFront) {
   ASSERT_EQ(r.groups.size(), 2u);
   EXPECT_FALSE(r.groups[0].joint);
   EXPECT_TRUE(r.groups[0].converged);
+  EXPECT_GE(r.groups[0].iterations, 2u);  // it left the lightest options it started from
   expectSameFront(r.front, bruteFront(kThree), kThree);
 
   o.objectives = {Objective::Energy};
@@ -397,6 +417,10 @@ TEST(ExhaustiveSearch, RejectsNoObjectivesAndCancels) {
   c.check = [&calls] {
     if (++calls == 3) throw std::runtime_error("cancelled");
   };
+  EXPECT_THROW(exhaustiveSearch(problem(), small(), c), std::runtime_error);
+  EXPECT_EQ(calls, 3);
+  calls = 0;
+  c.threads = 2;  // the check runs on the caller's thread; the other stops with it
   EXPECT_THROW(exhaustiveSearch(problem(), small(), c), std::runtime_error);
   EXPECT_EQ(calls, 3);
 }

@@ -50,7 +50,10 @@ struct ExhaustiveOptions {
   // nothing else loads judged alone (Group::paired then counts the combinations to evaluate).
   enum class Plan { None, Screen, Alone };
   Plan plan = Plan::None;
-  CancellationCheck check;  // called before every evaluation
+  // Threads evaluating at once (the joint enumeration and the members judged alone); each holds
+  // a copy of the problem. evaluateCandidate must be safe to call concurrently.
+  std::size_t threads = 1;
+  CancellationCheck check;  // called before every evaluation on the caller's thread
 };
 
 // One machine design and its full evaluation.
