@@ -88,6 +88,7 @@ void BM_ExhaustiveSampleScreen(benchmark::State& state) {
   const Selection& s = selection();
   hdmm::selection::ExhaustiveOptions o;
   o.plan = hdmm::selection::ExhaustiveOptions::Plan::Alone;
+  o.threads = 2;
   hdmm::selection::ExhaustiveResult plan;
   for (auto _ : state) plan = hdmm::selection::exhaustiveSearch(s.problem, sampleCatalogue(), o);
   double joint = 0;
@@ -103,9 +104,11 @@ BENCHMARK(BM_ExhaustiveSampleScreen)->Unit(benchmark::kMillisecond)->Iterations(
 
 void BM_ExhaustiveSample(benchmark::State& state) {
   constexpr double kBudget_s = 600;
+  constexpr std::size_t kThreads = 2;
   const Selection& s = selection();
   hdmm::selection::ExhaustiveOptions o;
   o.plan = hdmm::selection::ExhaustiveOptions::Plan::Alone;
+  o.threads = kThreads;
   const auto plan = hdmm::selection::exhaustiveSearch(s.problem, sampleCatalogue(), o);
   double joint = 0;
   for (const auto& g : plan.groups) joint += g.paired;
@@ -115,11 +118,11 @@ void BM_ExhaustiveSample(benchmark::State& state) {
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   state.counters["joint_evaluations"] = joint;
   state.counters["candidate_ms"] = 1e3 * candidate_s;
-  if (joint * candidate_s > kBudget_s) {
+  if (joint * candidate_s / kThreads > kBudget_s) {
     char why[200];
     std::snprintf(why, sizeof why,
-                  "not run: %.0f evaluations at %.1f ms each, about %.0f s on one core", joint,
-                  1e3 * candidate_s, joint * candidate_s);
+                  "not run: %.0f evaluations at %.1f ms each, at least %.0f s on %zu threads",
+                  joint, 1e3 * candidate_s, joint * candidate_s / kThreads, kThreads);
     state.SkipWithError(why);
     for (auto _ : state) {
     }

@@ -7,7 +7,7 @@
 // The search never keeps an evaluation it does not need: memory grows with the designs kept
 // (the fronts, the ranked lists, one closest design per group), not with the designs evaluated.
 //
-// Steps, each exact:
+// Steps, exact but for the fixed point of step 3:
 //   1. Screening: the checks that do not depend on the loads (the fit on the mounts, the motor's
 //      speed through ratio and lead, the gearhead's input speed, the screw's nut and critical
 //      speed) depend on one actuator's option alone and on the motion, so an option that fails
@@ -26,6 +26,10 @@
 //      is dropped; the front is the non-dominated set of the product of the groups' fronts. The
 //      peak DC power (the peak of the summed DC power) does not add up: with it among the
 //      objectives the whole machine is one group.
+//   5. Closest: a design's binding utilisation is the highest of its groups', so the closest
+//      design is made of each group's closest; a group with nothing feasible also evaluates the
+//      combinations left out whose every option's lower bound (its screening utilisation, or its
+//      utilisation alone) is below the closest found.
 #include <cstdint>
 #include <map>
 #include <string>
@@ -40,8 +44,9 @@ namespace hdmm::selection {
 struct ExhaustiveOptions {
   std::vector<Objective> objectives = {Objective::Energy, Objective::Mass, Objective::Price};
   std::size_t keep = 20;  // the ranked designs kept (the front is kept whole)
-  // A group is enumerated jointly when the product of its options (after screening) is at most
-  // this; otherwise its options are iterated to a fixed point.
+  // A group is enumerated jointly when the product of its options (after screening and the
+  // members judged alone: Group::paired) is at most this; otherwise it is iterated to a fixed
+  // point.
   double joint_limit = 1e6;
   std::size_t max_iterations = 20;  // of a fixed point
   bool screen = true;               // step 1; false evaluates every option
@@ -50,8 +55,10 @@ struct ExhaustiveOptions {
   // nothing else loads judged alone (Group::paired then counts the combinations to evaluate).
   enum class Plan { None, Screen, Alone };
   Plan plan = Plan::None;
-  // Threads evaluating at once (the joint enumeration and the members judged alone); each holds
-  // a copy of the problem. evaluateCandidate must be safe to call concurrently.
+  // Threads evaluating at once (the joint enumeration and the members judged alone; the fixed
+  // point and the closest pass run on the caller's). Each holds a copy of the problem (its
+  // regressor: 8 x 10 x samples x bodies x actuators bytes, 24 MB on the reference duty).
+  // evaluateCandidate must be safe to call concurrently.
   std::size_t threads = 1;
   CancellationCheck check;  // called before every evaluation on the caller's thread
 };
@@ -71,9 +78,10 @@ struct ExhaustiveResult {
   // The best feasible designs, at most `keep`, best first: by their objectives compared
   // lexicographically (the first objective, then the next on a tie), then by choice.
   std::vector<Design> ranked;
-  // The design with the lowest binding utilisation of all (feasible or not); when nothing is
-  // feasible, the closest and what it misses (evaluation.binding). has_closest is false only
-  // when nothing was evaluated (cancelled, or an empty catalogue).
+  // The design with the lowest binding utilisation of all (feasible or not; of those evaluated
+  // in a fixed-point group); when nothing is feasible, the closest and what it misses
+  // (evaluation.binding). has_closest is false only when nothing was evaluated (an empty
+  // catalogue, or a plan).
   bool has_closest = false;
   Design closest;
 
@@ -86,7 +94,7 @@ struct ExhaustiveResult {
     bool joint = true;           // enumerated jointly (paired <= joint_limit); false: a fixed point
     std::size_t iterations = 0;  // of the fixed point
     bool converged = true;       // the fixed point's contexts stopped changing
-    std::uint64_t evaluated = 0;  // evaluations of the group's combinations
+    std::uint64_t evaluated = 0;  // of its combinations and of its members alone
     std::uint64_t feasible = 0;
     std::size_t front = 0;  // the group's combinations not strictly dominated within it
   };
@@ -116,9 +124,9 @@ std::vector<std::vector<int>> bodyLoadDependencies(const SelectionProblem& probl
 // The coupling groups of step 2, each in actuator order, ordered by their first actuator.
 std::vector<std::vector<int>> couplingGroups(const SelectionProblem& problem);
 
-// Step 1 for one option of one actuator: pass, or the first failing check's name
-// ("lift: screw nut speed") and the highest utilisation of the screened checks (a lower bound of
-// the option's binding utilisation in every machine).
+// Step 1 for one option of one actuator: pass, or the name of the failing check of the highest
+// utilisation ("lift: screw nut speed"); and the highest utilisation of the screened checks (a
+// lower bound of the option's binding utilisation in every machine).
 struct ScreenResult {
   bool pass = true;
   std::string reason;
