@@ -76,8 +76,8 @@ BENCHMARK(BM_CandidateDirectRoute)->Unit(benchmark::kMillisecond);
 // options per actuator, those left by screening, the evaluations alone and the combinations the
 // joint enumeration then pairs (the sum over the groups). When that count at the measured cost
 // of one whole candidate on two threads exceeds kBudget_s, BM_ExhaustiveSample does not run the
-// search and reports the count and the estimate instead (as its error message). The estimate
-// leaves out the closest pass of a group with nothing feasible.
+// search and reports the count and the estimate instead (as its error message). A group whose
+// members judged alone all fail counts the closest pass's limit.
 const hdmm::selection::Catalogue& sampleCatalogue() {
   static const hdmm::selection::Catalogue c =
       hdmm::io::loadCatalogue(std::string(HDMM_CONFIG_DIR) + "/../catalogues/sample");
@@ -110,8 +110,9 @@ void BM_ExhaustiveSample(benchmark::State& state) {
   o.plan = hdmm::selection::ExhaustiveOptions::Plan::Alone;
   o.threads = kThreads;
   const auto plan = hdmm::selection::exhaustiveSearch(s.problem, sampleCatalogue(), o);
-  double joint = 0;
-  for (const auto& g : plan.groups) joint += g.paired;
+  double joint = 0;  // with the closest pass's limit where nothing passed alone
+  for (const auto& g : plan.groups)
+    joint += g.paired > 0 ? g.paired : static_cast<double>(o.closest_limit);
   const auto t0 = std::chrono::steady_clock::now();
   benchmark::DoNotOptimize(hdmm::selection::evaluateCandidate(s.problem, s.catalogue, s.design));
   const double candidate_s =

@@ -267,6 +267,7 @@ class Search {
     R_.screened.assign(n_, 0);
     R_.designs = std::pow(static_cast<double>(per_actuator_), static_cast<double>(n_));
     survivors_.assign(n_, {});
+    survivor_bound_.assign(n_, {});
     screened_out_.assign(n_, {});
     lightest_.assign(n_, 0);
     for (std::size_t a = 0; a < n_; ++a) {
@@ -289,6 +290,7 @@ class Search {
             name, {&assembly[0], &assembly[1], &gear[gs], &screw[c.screw][0], &screw[c.screw][1]});
         if (!o_.screen || r.pass) {
           survivors_[a].push_back(i);
+          survivor_bound_[a].push_back(r.utilisation_percent);
           if (mass < lightest) {
             lightest = mass;
             lightest_[a] = i;
@@ -300,7 +302,10 @@ class Search {
       }
       // An actuator whose every option fails keeps them all, so that the closest is named.
       if (survivors_[a].empty()) {
-        for (const auto& [i, u] : screened_out_[a]) survivors_[a].push_back(i);
+        for (const auto& [i, u] : screened_out_[a]) {
+          survivors_[a].push_back(i);
+          survivor_bound_[a].push_back(u);
+        }
         lightest_[a] = survivors_[a].front();
         for (auto& [reason, count] : R_.pruned)
           if (reason.starts_with(name + ": ")) count = 0;
@@ -319,7 +324,7 @@ class Search {
     double closest_u = std::numeric_limits<double>::infinity();
     std::uint64_t evaluated = 0, feasible = 0;
     std::size_t iterations = 0;
-    bool converged = true;
+    bool converged = true, closest_exact = true;
 
     // The lowest binding utilisation, the first choice of equal ones.
     void offerClosest(const Point& p, double u) {
@@ -521,7 +526,8 @@ class Search {
       const auto a = static_cast<std::size_t>(members[m]);
       const std::vector<std::size_t>& options = survivors_[a];
       all[m].resize(options.size());
-      for (std::size_t j = 0; j < options.size(); ++j) all[m][j] = {options[j], 0, true};
+      for (std::size_t j = 0; j < options.size(); ++j)
+        all[m][j] = {options[j], survivor_bound_[a][j], true};
       // A self-contained member's evaluation does not depend on the others: one that fails
       // alone fails in every combination, and its utilisation alone bounds the group's.
       if (k > 1 && selfContained(members[m])) {
@@ -559,6 +565,8 @@ class Search {
     stats.feasible = g.feasible;
     stats.iterations = g.iterations;
     stats.converged = g.converged;
+    stats.closest_exact = g.closest_exact;
+    R_.closest_exact = R_.closest_exact && g.closest_exact && stats.joint;
     stats.front = g.front.size();
   }
 
@@ -590,6 +598,7 @@ class Search {
                      [&top](std::size_t x, std::size_t y) { return top[x] > top[y]; });
     std::vector<std::size_t> idx(k, 0);
     Options opt(k);
+    std::uint64_t spent = 0;
     while (true) {
       bool first = true, below = true;
       for (std::size_t m = 0; m < k; ++m) {
@@ -598,7 +607,13 @@ class Search {
         first = first && c.first;
         below = below && c.bound < g.closest_u;
       }
-      if (below && !first && opt != g.closest.opt) evaluate(workers_[0], g, opt);
+      if (below && !first && opt != g.closest.opt) {
+        if (++spent > o_.closest_limit) {
+          g.closest_exact = false;
+          return;
+        }
+        evaluate(workers_[0], g, opt);
+      }
       // The next combination, the last of `order` fastest; a list whose next bound is at or
       // above the closest is done for this prefix.
       std::size_t j = k;
@@ -709,6 +724,7 @@ class Search {
   std::uint64_t per_actuator_ = 0;
   bool peak_dc_ = false;
   std::vector<std::vector<std::size_t>> survivors_;  // option indices, ascending
+  std::vector<std::vector<double>> survivor_bound_;  // their screening utilisation
   std::vector<std::vector<std::pair<std::size_t, double>>> screened_out_;  // with their bound
   std::vector<std::size_t> lightest_;
   std::vector<std::vector<int>> loads_;

@@ -405,7 +405,12 @@ TEST(ExhaustiveSearch, NamesTheClosestWhenNothingIsFeasible) {
               1e-12);
     EXPECT_EQ(r.closest.evaluation.binding, closest->binding);
     EXPECT_NE(r.closest.evaluation.binding.find("screw L10 life"), std::string::npos);
+    EXPECT_TRUE(r.closest_exact);
   }
+  // A closest pass cut short says so.
+  ExhaustiveOptions cut;
+  cut.closest_limit = 0;
+  EXPECT_FALSE(exhaustiveSearch(p, tiny, cut).closest_exact);
 }
 
 TEST(ExhaustiveSearch, RejectsNoObjectivesAndCancels) {

@@ -49,7 +49,10 @@ struct ExhaustiveOptions {
   // point.
   double joint_limit = 1e6;
   std::size_t max_iterations = 20;  // of a fixed point
-  bool screen = true;               // step 1; false evaluates every option
+  // At most this many evaluations in the closest pass of a group with nothing feasible (step 5);
+  // beyond, the closest is the best found (ExhaustiveResult::closest_exact false).
+  std::uint64_t closest_limit = 20000;
+  bool screen = true;  // step 1; false evaluates every option
   // What a search would cost, before running it. Screen: steps 1 and 2 only, the screening
   // counts and the groups with their options, no evaluation. Alone: also the members that
   // nothing else loads judged alone (Group::paired then counts the combinations to evaluate).
@@ -84,6 +87,7 @@ struct ExhaustiveResult {
   // catalogue, or a plan).
   bool has_closest = false;
   Design closest;
+  bool closest_exact = true;  // false: a closest pass reached closest_limit, or a fixed point
 
   struct Group {
     std::vector<int> actuators;  // coupled through their bodies' loads
@@ -94,6 +98,7 @@ struct ExhaustiveResult {
     bool joint = true;           // enumerated jointly (paired <= joint_limit); false: a fixed point
     std::size_t iterations = 0;  // of the fixed point
     bool converged = true;       // the fixed point's contexts stopped changing
+    bool closest_exact = true;   // the closest pass ended within closest_limit
     std::uint64_t evaluated = 0;  // of its combinations and of its members alone
     std::uint64_t feasible = 0;
     std::size_t front = 0;  // the group's combinations not strictly dominated within it
