@@ -414,7 +414,13 @@ class Search {
         stop_ = true;
       }
     };
-    for (std::size_t i = 1; i < t; ++i) threads.emplace_back(part, i);
+    try {
+      for (std::size_t i = 1; i < t; ++i) threads.emplace_back(part, i);
+    } catch (...) {  // no thread to spare: stop and join those started before unwinding
+      stop_ = true;
+      for (std::thread& th : threads) th.join();
+      throw;
+    }
     part(0);
     for (std::thread& th : threads) th.join();
     for (const std::exception_ptr& e : errors)
