@@ -51,23 +51,53 @@ BodyRegressor bodyRegressor(const Model& model, const IkResult& motion,
     for (RegressorRows& rows : per_body)
       if (rows.isZero(0)) rows.resize(0, 10);
   R.Y = std::move(Y);
+  R.columns.resize(static_cast<std::size_t>(na));
+  for (int a = 0; a < na; ++a) {
+    BodyRegressor::Columns& c = R.columns[static_cast<std::size_t>(a)];
+    for (std::size_t i = 0; i < bodies.size(); ++i) {
+      const RegressorRows& rows = R.Y[i][static_cast<std::size_t>(a)];
+      for (int j = 0; j < rows.cols() && rows.rows() > 0; ++j)
+        if (!rows.col(j).isZero(0)) c.source.emplace_back(static_cast<int>(i), j);
+    }
+    c.Y.resize(static_cast<Eigen::Index>(n), static_cast<Eigen::Index>(c.source.size()));
+    for (std::size_t col = 0; col < c.source.size(); ++col) {
+      const auto [i, j] = c.source[col];
+      c.Y.col(static_cast<Eigen::Index>(col)) =
+          R.Y[static_cast<std::size_t>(i)][static_cast<std::size_t>(a)].col(j);
+    }
+  }
   return R;
 }
 
-study::AffineLoads loadsWithBodies(const BodyRegressor& R,
-                                   const std::vector<InertialParameters>& pi) {
+void loadsWithBodies(const BodyRegressor& R, const std::vector<InertialParameters>& pi,
+                     study::AffineLoads& L) {
   if (pi.size() != R.bodies.size())
     throw std::invalid_argument("loadsWithBodies: " + std::to_string(pi.size()) +
                                 " parameter vectors for " + std::to_string(R.bodies.size()) +
                                 " bodies");
-  study::AffineLoads L = R.base;
-  for (std::size_t a = 0; a < L.f0_N.size(); ++a) {
-    Eigen::Map<Eigen::VectorXd> f0(L.f0_N[a].data(), static_cast<Eigen::Index>(L.f0_N[a].size()));
-    for (std::size_t i = 0; i < pi.size(); ++i)
-      if (R.Y[i][a].rows() > 0) f0.noalias() += R.Y[i][a] * pi[i];
-    L.f0_rate_N_s[a] = emla::sampledRate(L.f0_N[a], L.dt_s);
-    L.f0_rate2_N_s2[a] = emla::sampledRate(L.f0_rate_N_s[a], L.dt_s);
+  Eigen::VectorXd p;
+  for (std::size_t a = 0; a < R.columns.size(); ++a) {
+    const BodyRegressor::Columns& c = R.columns[a];
+    if (c.source.empty()) continue;  // no body loads it: the base's f0 stays
+    p.resize(static_cast<Eigen::Index>(c.source.size()));
+    for (std::size_t col = 0; col < c.source.size(); ++col)
+      p(static_cast<Eigen::Index>(col)) =
+          pi[static_cast<std::size_t>(c.source[col].first)](c.source[col].second);
+    const std::vector<double>& base = R.base.f0_N[a];
+    std::vector<double>& f0 = L.f0_N[a];
+    f0.resize(base.size());
+    Eigen::Map<Eigen::VectorXd> out(f0.data(), static_cast<Eigen::Index>(f0.size()));
+    out = Eigen::Map<const Eigen::VectorXd>(base.data(), static_cast<Eigen::Index>(base.size()));
+    out.noalias() += c.Y * p;
+    emla::sampledRate(L.f0_N[a], L.dt_s, L.f0_rate_N_s[a]);
+    emla::sampledRate(L.f0_rate_N_s[a], L.dt_s, L.f0_rate2_N_s2[a]);
   }
+}
+
+study::AffineLoads loadsWithBodies(const BodyRegressor& R,
+                                   const std::vector<InertialParameters>& pi) {
+  study::AffineLoads L = R.base;
+  loadsWithBodies(R, pi, L);
   return L;
 }
 

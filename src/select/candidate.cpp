@@ -1,8 +1,11 @@
 #include "hdmm/select/candidate.hpp"
 
+#include <atomic>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
+
+#include "hdmm/study/actuator_stream.hpp"
 
 namespace hdmm::selection {
 
@@ -38,6 +41,12 @@ SelectionProblem selectionProblem(const Model& model, const IkResult& motion,
     P.slots.push_back(slot);
   }
   P.regressor = bodyRegressor(model, motion, bodies);
+  static std::atomic<std::uint64_t> problems{0};
+  P.id = ++problems;
+  P.stroke_m.assign(P.slots.size(), std::vector<double>(motion.samples.size()));
+  for (std::size_t k = 0; k < motion.samples.size(); ++k)
+    for (std::size_t a = 0; a < P.slots.size(); ++a)
+      P.stroke_m[a][k] = motion.samples[k].q_m[static_cast<Eigen::Index>(a)];
   return P;
 }
 
@@ -65,6 +74,23 @@ EmlaBodies slotBodies(const ActuatorSlot& slot, const EmlaPartsGeometry& g) {
                       slot.body);
   const EmlaBodies probe = emlaBodies(g, slot.stroke_m, 0, 0, slot.body);
   return emlaBodies(g, slot.stroke_m, probe.min_pin_length_m, 0, slot.body);
+}
+
+// Per thread, the problem's loads that each candidate rewrites in place (no copy per candidate).
+struct Workspace {
+  std::uint64_t problem = 0;
+  study::AffineLoads loads;
+  std::vector<double> force_N, dc_power_W;
+  std::vector<InertialParameters> pi;
+};
+
+Workspace& workspace(const SelectionProblem& P) {
+  thread_local Workspace w;
+  if (w.problem != P.id) {
+    w.loads = P.regressor.base;
+    w.problem = P.id;
+  }
+  return w;
 }
 
 void consider(CandidateEvaluation& c, const std::string& actuator, const char* name,
@@ -98,7 +124,8 @@ CandidateEvaluation evaluateCandidate(const SelectionProblem& P,
     if (!p.motor || !p.gearhead || !p.screw)
       throw std::invalid_argument("evaluateCandidate: a motor, gearhead and screw per actuator");
   CandidateEvaluation c;
-  std::vector<InertialParameters> pi(P.regressor.bodies.size());
+  Workspace& w = workspace(P);
+  w.pi.assign(P.regressor.bodies.size(), InertialParameters::Zero());
   for (std::size_t i = 0; i < P.slots.size(); ++i) {
     const ActuatorSlot& slot = P.slots[i];
     ActuatorEvaluation e;
@@ -106,35 +133,38 @@ CandidateEvaluation evaluateCandidate(const SelectionProblem& P,
     e.bodies = slotBodies(slot, partsGeometry(e.parts));
     e.fits = e.bodies.rod_tube_length_m >= e.bodies.travel_m;
     if (slot.barrel_body >= 0) {
-      pi[static_cast<std::size_t>(slot.barrel_body)] = toParameters(e.bodies.barrel);
-      pi[static_cast<std::size_t>(slot.rod_body)] = toParameters(e.bodies.rod);
+      w.pi[static_cast<std::size_t>(slot.barrel_body)] = toParameters(e.bodies.barrel);
+      w.pi[static_cast<std::size_t>(slot.rod_body)] = toParameters(e.bodies.rod);
     }
     e.emla = assembleEmla(slot.base, e.parts, e.bodies, slot.body, P.assembly);
     e.mass_kg = emlaMass_kg(e.parts, e.bodies);
     e.price_EUR = emlaPrice_EUR(e.parts, e.bodies);
     c.actuators.push_back(std::move(e));
   }
-  const study::AffineLoads loads = loadsWithBodies(P.regressor, pi);
-  const double m = P.payload_kg;
-  std::vector<double> dc_power(loads.samples(), 0.0);
+  const study::AffineLoads& loads = w.loads;
+  loadsWithBodies(P.regressor, w.pi, w.loads);
+  const double m = P.payload_kg, dt = loads.dt_s;
+  const std::size_t n = loads.samples();
+  w.dc_power_W.assign(n, 0.0);
+  w.force_N.resize(n);
   for (std::size_t i = 0; i < P.slots.size(); ++i) {
     const ActuatorSlot& slot = P.slots[i];
     ActuatorEvaluation& e = c.actuators[i];
     const auto a = static_cast<std::size_t>(slot.actuator);
-    const study::ActuatorRun<double> run =
-        study::runActuator<double>(e.emla, loads, a, m, P.emla_options, P.metric_options);
-    e.summary = run.summary;
-    for (std::size_t k = 0; k < run.emla.size(); ++k) dc_power[k] += run.emla[k].dc_power_W;
-    e.sizing =
-        study::sizeActuator(e.emla, loads, a, m, study::asScalars(run.summary), P.emla_options, 0);
-
-    const std::size_t n = loads.samples();
-    std::vector<double> force(n), stroke(n);
-    for (std::size_t k = 0; k < n; ++k) {
-      force[k] = loads.f0_N[a][k] + m * loads.f1_N_kg[a][k];
-      stroke[k] = P.motion->samples[k].q_m[slot.actuator];
+    // One pass of the chain: the metrics, the drive's peaks and the summed DC power.
+    study::ActuatorStream<double> stream(e.emla, loads, a, m, P.emla_options, P.metric_options);
+    study::ChainPeaks peaks(e.emla);
+    while (stream.next()) {
+      const std::size_t k = stream.sample();
+      peaks.add(stream.emla(), static_cast<double>(k) * dt);
+      w.dc_power_W[k] += stream.emla().dc_power_W;
     }
-    const ScrewDuty duty{force, loads.speed_m_s[a], stroke, loads.dt_s, 0};
+    e.summary = stream.summary();
+    e.sizing = study::sizeActuator(e.emla, loads, a, m, study::asScalars(e.summary), P.emla_options,
+                                   0, &peaks);
+
+    for (std::size_t k = 0; k < n; ++k) w.force_N[k] = loads.f0_N[a][k] + m * loads.f1_N_kg[a][k];
+    const ScrewDuty duty{w.force_N, loads.speed_m_s[a], P.stroke_m[a], dt, 0};
     ScrewMounting mounting = slot.mounting;
     mounting.unsupported_length_at_zero_stroke_m = e.parts.screw->nut_length_m;
     const ScrewLimits screw = screwLimits(*e.parts.screw);
@@ -154,7 +184,7 @@ CandidateEvaluation evaluateCandidate(const SelectionProblem& P,
     for (const PartCheck& p : e.screw.checks)
       consider(c, name, partLimitName(p.limit), p.utilisation_percent);
   }
-  for (const double p : dc_power) c.peak_dc_power_W = std::max(c.peak_dc_power_W, p);
+  for (const double p : w.dc_power_W) c.peak_dc_power_W = std::max(c.peak_dc_power_W, p);
   return c;
 }
 

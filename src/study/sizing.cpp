@@ -183,7 +183,7 @@ std::string failureLine(const ActuatorSizing& s) {
 
 ActuatorSizing sizeActuator(const emla::EmlaParams& p, const AffineLoads& loads, std::size_t a,
                             double m, const Scalars& value, const emla::EvaluationOptions& o,
-                            double limit) {
+                            double limit, const ChainPeaks* chain) {
   const double dt = loads.dt_s;
   const unsigned peak = emla::kCurrentLimit | emla::kVoltageLimit | emla::kSpeedLimit;
   ActuatorSizing s;
@@ -247,22 +247,14 @@ ActuatorSizing sizeActuator(const emla::EmlaParams& p, const AffineLoads& loads,
     }
 
   // The chain at the payload: peak phase current and voltage, and when they first exceed.
-  LimitCheck& current = s.check(Limit::PeakForce);
-  LimitCheck& voltage = s.check(Limit::Voltage);
-  current.available = p.motor.peak_current_A;
-  voltage.available = p.voltageLimit_V();
-  current.first_failure_t_s = voltage.first_failure_t_s = kNaN;
-  ActuatorStream<double> run(p, loads, a, m, o);
-  while (run.next()) {
-    const emla::EmlaSample<double>& x = run.emla();
-    const double t = static_cast<double>(run.sample()) * dt;
-    if (x.current_A > current.required) current.required = x.current_A, current.required_t_s = t;
-    if (x.voltage_V > voltage.required) voltage.required = x.voltage_V, voltage.required_t_s = t;
-    if (!std::isfinite(current.first_failure_t_s) && beyondBound(x.current_A, current.available))
-      current.first_failure_t_s = t;
-    if (!std::isfinite(voltage.first_failure_t_s) && beyondBound(x.voltage_V, voltage.available))
-      voltage.first_failure_t_s = t;
+  ChainPeaks peaks(p);
+  if (!chain) {
+    ActuatorStream<double> run(p, loads, a, m, o);
+    while (run.next()) peaks.add(run.emla(), static_cast<double>(run.sample()) * dt);
+    chain = &peaks;
   }
+  s.check(Limit::PeakForce) = chain->current;
+  s.check(Limit::Voltage) = chain->voltage;
   double highest = -1;
   for (const Limit l : kLimits) {
     LimitCheck& c = s.check(l);

@@ -110,15 +110,21 @@ template <class S>
 S oneSidedRate(const S& first, const S& second, double inv_dt_1_s) {
   return (second - first) * inv_dt_1_s;
 }
+// In place: d takes the size of x (no allocation when it has it already).
 template <class S>
-std::vector<S> sampledRate(const std::vector<S>& x, double dt) {
+void sampledRate(const std::vector<S>& x, double dt, std::vector<S>& d) {
   const std::size_t n = x.size();
   const double inv_dt = 1.0 / dt;
-  std::vector<S> d(n, S(0));
-  if (n < 2) return d;
+  d.assign(n, S(0));
+  if (n < 2) return;
   for (std::size_t k = 1; k + 1 < n; ++k) d[k] = centralRate(x[k - 1], x[k + 1], inv_dt);
   d[0] = oneSidedRate(x[0], x[1], inv_dt);
   d[n - 1] = oneSidedRate(x[n - 2], x[n - 1], inv_dt);
+}
+template <class S>
+std::vector<S> sampledRate(const std::vector<S>& x, double dt) {
+  std::vector<S> d;
+  sampledRate(x, dt, d);
   return d;
 }
 

@@ -27,6 +27,14 @@ struct BodyRegressor {
   study::AffineLoads base;  // the loads with those bodies massless
   // Y[i][a]: row k is d f_a(t_k) / d pi_{bodies[i]}; empty where body i never loads actuator a.
   std::vector<std::vector<RegressorRows>> Y;
+  // Per actuator, the columns of Y that are not identically zero, side by side (a planar motion
+  // leaves most of the ten at zero), and the body and parameter each belongs to: the products
+  // of loadsWithBodies are one matrix-vector product per actuator over these columns alone.
+  struct Columns {
+    Eigen::MatrixXd Y;                        // samples x columns
+    std::vector<std::pair<int, int>> source;  // (position in bodies, parameter 0..9)
+  };
+  std::vector<Columns> columns;  // one per actuator
 };
 
 // The regressor of `bodies` (distinct tree bodies, none the base) along `motion`. `check` is
@@ -38,5 +46,10 @@ BodyRegressor bodyRegressor(const Model& model, const IkResult& motion,
 // rates) replaced by f0 + sum_i Y[i] pi[i]; f1, the payload's term, is unchanged.
 study::AffineLoads loadsWithBodies(const BodyRegressor& regressor,
                                    const std::vector<InertialParameters>& pi);
+
+// The same in place: `loads` is a copy of regressor.base (or an earlier result of this call);
+// only the f0 series of the actuators that the bodies load are rewritten.
+void loadsWithBodies(const BodyRegressor& regressor, const std::vector<InertialParameters>& pi,
+                     study::AffineLoads& loads);
 
 }  // namespace hdmm::selection

@@ -5,6 +5,7 @@
 // lift), every EMLA assembled from its parts, the EMLA chain and metrics of the study, the motor
 // and drive limits of the sizing (study/sizing.hpp) and the part checks (part_checks.hpp).
 // Direct actuators (the telescope) keep the model's bodies: their parts' weight is not modelled.
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -30,8 +31,12 @@ struct SelectionProblem {
   const Model* model = nullptr;
   const IkResult* motion = nullptr;
   BodyRegressor regressor;
-  std::vector<ActuatorSlot> slots;  // one per actuator, in model order
-  double payload_kg = 0;            // the worst of the range: its largest
+  // The identity of the regressor, for the per-thread copy of its loads that candidates
+  // rewrite: unique per selectionProblem() call, shared by copies.
+  std::uint64_t id = 0;
+  std::vector<std::vector<double>> stroke_m;  // [actuator][sample], of the motion
+  std::vector<ActuatorSlot> slots;            // one per actuator, in model order
+  double payload_kg = 0;                      // the worst of the range: its largest
   double required_life_h = 0;
   emla::EvaluationOptions emla_options;
   study::MetricOptions metric_options;

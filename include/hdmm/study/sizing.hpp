@@ -3,6 +3,8 @@
 // the largest payload it carries on this duty cycle; per machine, the battery for a shift.
 //   capacity = (n_cycles E_cycle + P_aux T_shift) / (eta_battery eta_converter DoD)
 // and its marginal change per kg of payload from the exact sensitivity dE_cycle/dm.
+#include <cmath>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -107,11 +109,33 @@ double maxPayload_kg(const emla::EmlaParams& params, const AffineLoads& loads, s
 double maxPayloadThermal_kg(const AffineLoads& loads, std::size_t actuator, double bound_N,
                             double limit_kg, bool& bounded);
 
+// The chain's peak phase current and voltage against the drive's bounds, and when they are
+// first exceeded, gathered sample by sample from a stream of the chain.
+struct ChainPeaks {
+  LimitCheck current, voltage;
+  explicit ChainPeaks(const emla::EmlaParams& params) {
+    current.available = params.motor.peak_current_A;
+    voltage.available = params.voltageLimit_V();
+    current.first_failure_t_s = voltage.first_failure_t_s =
+        std::numeric_limits<double>::quiet_NaN();
+  }
+  void add(const emla::EmlaSample<double>& x, double t_s) {
+    if (x.current_A > current.required) current.required = x.current_A, current.required_t_s = t_s;
+    if (x.voltage_V > voltage.required) voltage.required = x.voltage_V, voltage.required_t_s = t_s;
+    if (!std::isfinite(current.first_failure_t_s) && beyondBound(x.current_A, current.available))
+      current.first_failure_t_s = t_s;
+    if (!std::isfinite(voltage.first_failure_t_s) && beyondBound(x.voltage_V, voltage.available))
+      voltage.first_failure_t_s = t_s;
+  }
+};
+
 // The sizing row of actuator a at payload m, whose cycle's metrics are `value`; the largest
-// payloads are searched up to limit_kg (not at all when limit_kg <= 0: they stay 0).
+// payloads are searched up to limit_kg (not at all when limit_kg <= 0: they stay 0). `chain`:
+// the peaks of a stream of this chain at m that the caller ran already; null: streamed here.
 ActuatorSizing sizeActuator(const emla::EmlaParams& params, const AffineLoads& loads,
                             std::size_t actuator, double payload_kg, const Scalars& value,
-                            const emla::EvaluationOptions& o, double payload_search_limit_kg);
+                            const emla::EvaluationOptions& o, double payload_search_limit_kg,
+                            const ChainPeaks* chain = nullptr);
 
 std::vector<ActuatorSizing> actuatorSizing(const std::vector<emla::EmlaParams>& emlas,
                                            const AffineLoads& loads, const SweepResult& sweep,
