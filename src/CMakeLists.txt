@@ -60,6 +60,8 @@ add_library(hdmm
   io/trajectory_config.cpp
   io/emla_config.cpp
   io/catalogue_config.cpp
+  io/select_config.cpp
+  io/design_config.cpp
   io/study_config.cpp
   io/kinematics_csv.cpp
   io/efficiency_map_csv.cpp

@@ -85,7 +85,7 @@ void readBattery(const YamlReader& r, study::BatteryOptions& b) {
 StudyInputs loadStudy(const std::string& file, const StudySections& sections,
                       const CancellationCheck& check) {
   const YamlReader root = YamlReader::fromFile(file, check);
-  root.expectKeys({"machine", "trajectory", "ik", "emla", "study", "battery"});
+  root.expectKeys({"machine", "trajectory", "ik", "emla", "study", "battery", "selection"});
   StudyInputs in;
   in.input_files.push_back(file);
   in.model = loadMachine(root.child("machine"));

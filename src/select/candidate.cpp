@@ -50,6 +50,22 @@ SelectionProblem selectionProblem(const Model& model, const IkResult& motion,
   return P;
 }
 
+std::vector<CheckValue> checksOf(const ActuatorEvaluation& e) {
+  std::vector<CheckValue> out;
+  out.reserve(13);
+  if (e.linear) out.push_back({"fit", "fit", e.fit_utilisation_percent, e.fits});
+  for (const study::Limit l : study::kLimits) {
+    const study::LimitCheck& c = e.sizing.check(l);
+    out.push_back({study::limitName(l), study::limitKey(l), c.utilisation_percent, c.pass});
+  }
+  const auto part = [&out](const PartCheck& p) {
+    out.push_back({partLimitName(p.limit), partLimitKey(p.limit), p.utilisation_percent, p.pass});
+  };
+  for (const PartCheck& p : e.gearhead.checks) part(p);
+  for (const PartCheck& p : e.screw.checks) part(p);
+  return out;
+}
+
 bool CandidateEvaluation::feasible() const {
   for (const ActuatorEvaluation& a : actuators)
     if (!a.pass()) return false;
@@ -132,6 +148,9 @@ CandidateEvaluation evaluateCandidate(const SelectionProblem& P,
     e.parts = parts[i];
     e.bodies = slotBodies(slot, partsGeometry(e.parts));
     e.fits = e.bodies.rod_tube_length_m >= e.bodies.travel_m;
+    e.linear = slot.barrel_body >= 0;
+    if (e.linear)  // the shortest retracted length the parts allow, of l_0
+      e.fit_utilisation_percent = 100 * e.bodies.min_pin_length_m / slot.pin_length_at_zero_m;
     if (slot.barrel_body >= 0) {
       w.pi[static_cast<std::size_t>(slot.barrel_body)] = toParameters(e.bodies.barrel);
       w.pi[static_cast<std::size_t>(slot.rod_body)] = toParameters(e.bodies.rod);
@@ -174,15 +193,8 @@ CandidateEvaluation evaluateCandidate(const SelectionProblem& P,
     c.energy_J += e.summary.energy_J;
     c.mass_kg += e.mass_kg;
     c.price_EUR += e.price_EUR;
-    const std::string& name = e.emla.name;
-    if (slot.barrel_body >= 0)  // the shortest retracted length the parts allow, of l_0
-      consider(c, name, "fit", 100 * e.bodies.min_pin_length_m / slot.pin_length_at_zero_m);
-    for (const study::Limit l : study::kLimits)
-      consider(c, name, study::limitName(l), e.sizing.check(l).utilisation_percent);
-    for (const PartCheck& p : e.gearhead.checks)
-      consider(c, name, partLimitName(p.limit), p.utilisation_percent);
-    for (const PartCheck& p : e.screw.checks)
-      consider(c, name, partLimitName(p.limit), p.utilisation_percent);
+    for (const CheckValue& check : checksOf(e))
+      consider(c, e.emla.name, check.name, check.utilisation_percent);
   }
   for (const double p : w.dc_power_W) c.peak_dc_power_W = std::max(c.peak_dc_power_W, p);
   return c;

@@ -58,7 +58,10 @@ struct ActuatorEvaluation {
   EmlaParts parts;
   emla::EmlaParams emla;
   EmlaBodies bodies;
-  bool fits = true;  // the mounts leave the rod tube at least the travel
+  bool linear = true;  // false: a direct actuator (no mounts to fit)
+  bool fits = true;    // the mounts leave the rod tube at least the travel
+  // The shortest retracted length the parts allow, in % of the mounts' l_0 (linear only).
+  double fit_utilisation_percent = 0;
   study::MetricSummary<double> summary;
   study::ActuatorSizing sizing;  // motor and drive: peak current, thermal, speed, voltage
   GearheadCheck gearhead;
@@ -66,6 +69,18 @@ struct ActuatorEvaluation {
   double mass_kg = 0, price_EUR = 0;
   bool pass() const { return fits && sizing.pass() && gearhead.pass() && screw.pass(); }
 };
+
+// One check of one actuator as the selection reports it.
+struct CheckValue {
+  const char* name;  // "screw L10 life"
+  const char* key;   // "screw_l10_life"
+  double utilisation_percent;
+  bool pass;
+};
+
+// Every check of one actuator in a fixed order: the fit (linear actuators), the four motor and
+// drive limits of the sizing, the gearhead's three and the screw's five.
+std::vector<CheckValue> checksOf(const ActuatorEvaluation& e);
 
 struct CandidateEvaluation {
   std::vector<ActuatorEvaluation> actuators;

@@ -1,0 +1,28 @@
+#pragma once
+// A runnable study config for one selected design (`hdmm select` writes one per design on the
+// front): the source config with each linear actuator's barrel and rod replaced by the body
+// model's, and each actuator's EMLA by the one assembled from the design's parts. `hdmm run` on
+// it computes that design's numbers (docs/method.md, "Selection").
+#include <ostream>
+#include <string>
+#include <vector>
+
+#include "hdmm/emla/params.hpp"
+#include "hdmm/spatial/inertia.hpp"
+
+namespace hdmm::io {
+
+struct DesignActuator {
+  std::string name;
+  bool linear = false;  // false: a direct actuator, its bodies stay the source's
+  SpatialInertia<double> barrel, rod;
+  emla::EmlaParams emla;
+};
+
+// Writes the source config (already validated by io::loadStudy) with those changes, numbers at
+// 17 significant digits so that they read back bit for bit; a relative trajectory file becomes
+// absolute, so the config runs from any folder. `header`: comment lines put first.
+void writeDesignConfig(std::ostream& out, const std::string& source_config,
+                       const std::vector<DesignActuator>& actuators, const std::string& header);
+
+}  // namespace hdmm::io
