@@ -62,6 +62,8 @@ add_library(hdmm
   io/catalogue_config.cpp
   io/select_config.cpp
   io/design_config.cpp
+  io/selection_output.cpp
+  io/selection_report.cpp
   io/study_config.cpp
   io/kinematics_csv.cpp
   io/efficiency_map_csv.cpp

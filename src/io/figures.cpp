@@ -276,4 +276,46 @@ FigureFiles writeEfficiencyMapFigure(const fs::path& dir, const std::string& ste
   return files;
 }
 
+// The SVG pass, then the PNG pass (pngcairo when built in), of one multiplot `body`; each
+// pass starts from gnuplot's defaults and `setup`, as the body leaves settings changed.
+std::string renderPasses(const std::string& stem, int width, int height, const std::string& setup,
+                         const std::string& body) {
+  std::ostringstream s;
+  s << "do for [pass = 1:2] {\n"
+    << "  reset\n"
+    << setup << "  if (pass == 1) {\n"
+    << "    set terminal svg size " << width << ',' << height
+    << " dynamic enhanced font 'DejaVu Sans,13' background 'white'\n"
+    << "    set output " << gnuplotString(stem + ".svg") << "\n"
+    << "  } else {\n"
+    << "    if (strstrt(GPVAL_TERMINALS, 'pngcairo') > 0) {\n"
+    << "      set terminal pngcairo size " << width << ',' << height
+    << " enhanced font 'DejaVu Sans,12' background 'white'\n"
+    << "    } else {\n"
+    << "      set terminal png size " << width << ',' << height
+    << " enhanced font 'DejaVu Sans,12' background 'white'\n"
+    << "    }\n"
+    << "    set output " << gnuplotString(stem + ".png") << "\n"
+    << "  }\n"
+    << body << "  unset output\n}\n";
+  return s.str();
+}
+
+const std::string kFigureStyle =
+    "set encoding utf8\n"
+    "set grid lc rgb '#d9d9d9' lw 0.8 dt 1\n"
+    "set border lw 1.1 lc rgb '#404040'\n"
+    "set tics nomirror out scale 0.6\n"
+    "set mxtics 2\nset mytics 2\n"
+    "set title font ',12'\n"
+    "set style textbox opaque noborder margins 1,1\n";
+
+void writeFigureScript(const std::filesystem::path& path, const std::string& text) {
+  std::ofstream out(path, std::ios::binary | std::ios::trunc);
+  if (!out) throw FigureError(path.string() + ": cannot write, expected a writable folder");
+  out << text;
+  out.close();
+  if (!out) throw FigureError(path.string() + ": write failed (disk full?)");
+}
+
 }  // namespace hdmm::io

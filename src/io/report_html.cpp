@@ -25,7 +25,9 @@ std::string td(const std::string& html, const std::string& cls = "") {
   return (cls.empty() ? "<td>" : "<td class=\"" + cls + "\">") + html + "</td>";
 }
 
-const char* kReportCss = R"(
+}  // namespace
+
+const char* const kReportCss = R"(
 body { font-family: "DejaVu Sans", Arial, Helvetica, sans-serif; color: #222; margin: 0 auto;
        max-width: 1240px; padding: 0 16px 40px; line-height: 1.45; }
 h1 { font-size: 1.6em; margin: 24px 0 4px; }
@@ -45,6 +47,8 @@ figcaption { font-size: 0.93em; color: #333; margin-top: 4px; }
 nav a { margin-right: 14px; }
 code { font-family: "DejaVu Sans Mono", monospace; font-size: 0.95em; }
 )";
+
+namespace {
 
 void optionsSection(std::ostream& o, const StudyReport& r) {
   const StudyInputs& in = *r.inputs;

@@ -83,48 +83,6 @@ int decade(const Range& r) {
   return static_cast<int>(std::floor(std::log10(m)));
 }
 
-// The SVG pass, then the PNG pass (pngcairo when built in), of one multiplot `body`; each
-// pass starts from gnuplot's defaults and `setup`, as the body leaves settings changed.
-std::string renderPasses(const std::string& stem, int width, int height, const std::string& setup,
-                         const std::string& body) {
-  std::ostringstream s;
-  s << "do for [pass = 1:2] {\n"
-    << "  reset\n"
-    << setup << "  if (pass == 1) {\n"
-    << "    set terminal svg size " << width << ',' << height
-    << " dynamic enhanced font 'DejaVu Sans,13' background 'white'\n"
-    << "    set output " << gnuplotString(stem + ".svg") << "\n"
-    << "  } else {\n"
-    << "    if (strstrt(GPVAL_TERMINALS, 'pngcairo') > 0) {\n"
-    << "      set terminal pngcairo size " << width << ',' << height
-    << " enhanced font 'DejaVu Sans,12' background 'white'\n"
-    << "    } else {\n"
-    << "      set terminal png size " << width << ',' << height
-    << " enhanced font 'DejaVu Sans,12' background 'white'\n"
-    << "    }\n"
-    << "    set output " << gnuplotString(stem + ".png") << "\n"
-    << "  }\n"
-    << body << "  unset output\n}\n";
-  return s.str();
-}
-
-const std::string kStyle =
-    "set encoding utf8\n"
-    "set grid lc rgb '#d9d9d9' lw 0.8 dt 1\n"
-    "set border lw 1.1 lc rgb '#404040'\n"
-    "set tics nomirror out scale 0.6\n"
-    "set mxtics 2\nset mytics 2\n"
-    "set title font ',12'\n"
-    "set style textbox opaque noborder margins 1,1\n";
-
-void writeScript(const fs::path& path, const std::string& text) {
-  std::ofstream out(path, std::ios::binary | std::ios::trunc);
-  if (!out) throw FigureError(path.string() + ": cannot write, expected a writable folder");
-  out << text;
-  out.close();
-  if (!out) throw FigureError(path.string() + ": write failed (disk full?)");
-}
-
 // The shared legend of a multiplot as its last plot: an empty panel across the band between
 // `bottom` and `top` (screen units), whose key lists `entries` (plot clauses, drawn out of
 // range) on one row. gnuplot then measures the text itself.
@@ -243,7 +201,7 @@ std::string timeFigureScript(const TimeMetric& m, const StudyReport& r, int widt
     }
     s << "EOD\n";
   }
-  const std::string setup = kStyle +
+  const std::string setup = kFigureStyle +
                             ("set xrange [0:" + gnuplotNumber(t_end > 0 ? t_end : 1) + "]\n") +
                             "set xzeroaxis lt 1 lc rgb '#8c8c8c' lw 1\n";
   // Layout: a band for the title and legend on top, one row per actuator, the time axis label
@@ -436,7 +394,7 @@ std::string sizingForcesScript(const StudyReport& r, int width, int height) {
        "with lines lw 1.5 dt 4 lc rgb '#444444' title 'largest payload'"},
       -3);  // gnuplot's estimate of the text widths is generous
   body << "  unset multiplot\n";
-  s << renderPasses("sizing_forces", width, height, kStyle, body.str());
+  s << renderPasses("sizing_forces", width, height, kFigureStyle, body.str());
   return s.str();
 }
 
@@ -497,7 +455,7 @@ std::string sizingBatteryScript(const StudyReport& r, int width, int height) {
                   "' title 'marginal capacity ∂C/∂m (right axis)'"},
              0);
   body << "  unset multiplot\n";
-  s << renderPasses("sizing_battery", width, height, kStyle, body.str());
+  s << renderPasses("sizing_battery", width, height, kFigureStyle, body.str());
   return s.str();
 }
 
@@ -563,7 +521,7 @@ std::vector<StudyFigure> writeStudyFigures(const fs::path& dir, const StudyRepor
   std::vector<FigureFiles> files;
   const auto add = [&](const std::string& stem, const std::string& text) {
     checkCancelled(o.gnuplot.cancel);
-    writeScript(dir / (stem + ".gp"), text);
+    writeFigureScript(dir / (stem + ".gp"), text);
     std::error_code ec;
     fs::remove(dir / (stem + ".svg"), ec);  // so that a file found afterwards is this run's
     fs::remove(dir / (stem + ".png"), ec);

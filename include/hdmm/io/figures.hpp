@@ -29,6 +29,15 @@ std::string gnuplotNumber(double v, const char* fmt = "%.6g");
 // A gnuplot single-quoted string literal ('' for '); FigureError on control characters.
 std::string gnuplotString(const std::string& text);
 
+// A script's two passes over one multiplot `body`: SVG, then PNG (pngcairo when built in); each
+// pass starts from gnuplot's defaults and `setup`, as the body leaves settings changed.
+std::string renderPasses(const std::string& stem, int width, int height, const std::string& setup,
+                         const std::string& body);
+// The house style of every figure (grid, border, tics, fonts).
+extern const std::string kFigureStyle;
+// Writes a script whole; FigureError (one line) when it cannot.
+void writeFigureScript(const std::filesystem::path& path, const std::string& text);
+
 // FigureError unless the figure's SVG and PNG exist and are not empty.
 void expectRendered(const FigureFiles& files);
 

@@ -11,6 +11,9 @@
 
 namespace hdmm::io {
 
+// The pages' shared style sheet (report.html of `hdmm run` and of `hdmm select`).
+extern const char* const kReportCss;
+
 // `figures` in the order shown; with figures_rendered false the page says they were skipped.
 void writeReportHtml(std::ostream& out, const StudyReport& report,
                      const std::vector<StudyFigure>& figures, bool figures_rendered);
