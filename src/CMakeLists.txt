@@ -41,6 +41,7 @@ add_library(hdmm
   emla/envelope.cpp
   study/actuator_duty.cpp
   study/actuator_stream.cpp
+  study/sample_lanes.cpp
   study/affine_loads.cpp
   study/metrics.cpp
   study/payload_study.cpp

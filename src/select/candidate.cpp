@@ -5,7 +5,7 @@
 #include <limits>
 #include <stdexcept>
 
-#include "hdmm/study/actuator_stream.hpp"
+#include "hdmm/study/sample_lanes.hpp"
 
 namespace hdmm::selection {
 
@@ -170,17 +170,13 @@ CandidateEvaluation evaluateCandidate(const SelectionProblem& P,
     const ActuatorSlot& slot = P.slots[i];
     ActuatorEvaluation& e = c.actuators[i];
     const auto a = static_cast<std::size_t>(slot.actuator);
-    // One pass of the chain: the metrics, the drive's peaks and the summed DC power.
-    study::ActuatorStream<double> stream(e.emla, loads, a, m, P.emla_options, P.metric_options);
-    study::ChainPeaks peaks(e.emla);
-    while (stream.next()) {
-      const std::size_t k = stream.sample();
-      peaks.add(stream.emla(), static_cast<double>(k) * dt);
-      w.dc_power_W[k] += stream.emla().dc_power_W;
-    }
-    e.summary = stream.summary();
+    // One pass of the chain, eight samples at a time: the metrics, the drive's peaks and the
+    // summed DC power.
+    const study::SampleLanesRun run = study::runInSampleLanes(e.emla, loads, a, m, P.emla_options,
+                                                              P.metric_options, &w.dc_power_W);
+    e.summary = run.summary;
     e.sizing = study::sizeActuator(e.emla, loads, a, m, study::asScalars(e.summary), P.emla_options,
-                                   0, &peaks);
+                                   0, &run.peaks, false);
 
     for (std::size_t k = 0; k < n; ++k) w.force_N[k] = loads.f0_N[a][k] + m * loads.f1_N_kg[a][k];
     const ScrewDuty duty{w.force_N, loads.speed_m_s[a], P.stroke_m[a], dt, 0};

@@ -314,16 +314,19 @@ ScrewCheck checkScrew(const ScrewLimits& s, const ScrewMounting& m, const ScrewD
     if (length(k) > length(k_longest)) k_longest = k;
   std::size_t k_buckling = 0, k_whirling = 0;
   const double sign = m.pull_compresses ? -1.0 : 1.0;
+  // Both bounds scale with 1 / L^2: their values at 1 m, once, then a division per sample.
+  const double buckling_1m = m.buckling_fraction * eulerBucklingLoad_N(s, m, 1.0);
+  const double whirling_1m = m.critical_speed_fraction * criticalSpeed_rad_s(s, m, 1.0);
+  const auto per_length_squared = [&](double at_1m, std::size_t k) {
+    const double l = length(k);
+    return l > 0 ? at_1m / (l * l) : kPartInfinity;
+  };
   out.checks[2] = varyingPart(
       PartLimit::ScrewBuckling, n, dt, k_longest, [&](std::size_t k) { return sign * force(k); },
-      [&](std::size_t k) { return m.buckling_fraction * eulerBucklingLoad_N(s, m, length(k)); },
-      k_buckling);
+      [&](std::size_t k) { return per_length_squared(buckling_1m, k); }, k_buckling);
   out.checks[3] = varyingPart(
       PartLimit::ScrewCriticalSpeed, n, dt, k_longest, shaft_speed,
-      [&](std::size_t k) {
-        return m.critical_speed_fraction * criticalSpeed_rad_s(s, m, length(k));
-      },
-      k_whirling);
+      [&](std::size_t k) { return per_length_squared(whirling_1m, k); }, k_whirling);
   out.buckling_length_m = n ? length(k_buckling) : 0.0;
   out.whirling_length_m = n ? length(k_whirling) : 0.0;
 

@@ -45,13 +45,17 @@ MetricSummary<S> summarize(const std::vector<MetricSample<S>>& series,
 template class SummaryAccumulator<double>;
 template class SummaryAccumulator<Dual>;
 template class SummaryAccumulator<LaneDual>;
-template MetricSample<double> metricSample(const emla::EmlaSample<double>&, const double&, double,
-                                           const double&, double, const MetricSample<double>*);
-template MetricSample<Dual> metricSample(const emla::EmlaSample<Dual>&, const Dual&, double,
+template MetricSample<double> metricSample(const emla::EmlaSample<double>&, const double&,
+                                           const double&, const double&, double,
+                                           const MetricSample<double>*);
+template MetricSample<Dual> metricSample(const emla::EmlaSample<Dual>&, const Dual&, const double&,
                                          const double&, double, const MetricSample<Dual>*);
 template MetricSample<LaneDual> metricSample(const emla::EmlaSample<LaneDual>&, const LaneDual&,
-                                             double, const Lanes&, double,
+                                             const double&, const Lanes&, double,
                                              const MetricSample<LaneDual>*);
+template MetricSample<Lanes> metricSample(const emla::EmlaSample<Lanes>&, const Lanes&,
+                                          const Lanes&, const Lanes&, double,
+                                          const MetricSample<Lanes>*);
 template std::vector<MetricSample<double>> metricSeries(
     const std::vector<emla::EmlaSample<double>>&, const std::vector<double>&,
     const std::vector<double>&, double, const MetricOptions&);

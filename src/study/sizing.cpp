@@ -87,12 +87,6 @@ constexpr LimitText kLimitText[] = {{"peak force", "peak_force", "A"},
                                     {"voltage", "voltage", "V"}};
 }  // namespace
 
-constexpr double kBoundTolerance = 1e-9;  // relative: a bound met exactly (field weakening) passes
-
-bool beyondBound(double required, double available) {
-  return !(required <= available * (1 + kBoundTolerance));
-}
-
 void judge(LimitCheck& c) {
   c.utilisation_percent =
       c.available > 0 ? 100 * c.required / c.available : std::numeric_limits<double>::quiet_NaN();
@@ -183,7 +177,7 @@ std::string failureLine(const ActuatorSizing& s) {
 
 ActuatorSizing sizeActuator(const emla::EmlaParams& p, const AffineLoads& loads, std::size_t a,
                             double m, const Scalars& value, const emla::EvaluationOptions& o,
-                            double limit, const ChainPeaks* chain) {
+                            double limit, const ChainPeaks* chain, bool peak_power_curve) {
   const double dt = loads.dt_s;
   const unsigned peak = emla::kCurrentLimit | emla::kVoltageLimit | emla::kSpeedLimit;
   ActuatorSizing s;
@@ -217,7 +211,8 @@ ActuatorSizing sizeActuator(const emla::EmlaParams& p, const AffineLoads& loads,
       emla::envelopeForce_N(p, emla::Quadrant::Motoring, std::min(s.rms_speed_m_s, v_env),
                             peak | emla::kOutsideContinuous, o);
   s.available_continuous_force_N = std::isfinite(cont) ? cont : 0.0;
-  for (int i = 1; i <= 40; ++i) {  // the peak envelope's largest mechanical power
+  if (!peak_power_curve) s.available_peak_power_W = kNaN;
+  for (int i = 1; i <= 40 && peak_power_curve; ++i) {  // the peak envelope's largest power
     const double vi = v_env * i / 40.0;
     const double f = emla::envelopeForce_N(p, emla::Quadrant::Motoring, vi, peak, o);
     if (std::isfinite(f)) s.available_peak_power_W = std::max(s.available_peak_power_W, f * vi);

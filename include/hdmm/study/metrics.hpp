@@ -50,9 +50,10 @@ R efficiencyThreshold_W(const MetricOptions& options, const R& peak_load_power_W
 }
 
 // The metrics of one sample from its EMLA sample; `previous` is the sample before (for the
-// cumulative energy, trapezoidal rule), null at the first.
-template <class S>
-MetricSample<S> metricSample(const emla::EmlaSample<S>& emla, const S& force_N, double speed_m_s,
+// cumulative energy, trapezoidal rule), null at the first. The speed V is a double (the payload
+// lanes share the sample's speed) or RealOf<S> (the sample lanes, one sample per lane).
+template <class S, class V>
+MetricSample<S> metricSample(const emla::EmlaSample<S>& emla, const S& force_N, const V& speed_m_s,
                              const RealOf<S>& threshold_W, double dt_s,
                              const MetricSample<S>* previous);
 

@@ -14,8 +14,8 @@ S absolute(const S& x) {
 }
 }  // namespace detail
 
-template <class S>
-MetricSample<S> metricSample(const emla::EmlaSample<S>& e, const S& force, double speed,
+template <class S, class V>
+MetricSample<S> metricSample(const emla::EmlaSample<S>& e, const S& force, const V& speed,
                              const RealOf<S>& threshold, double dt,
                              const MetricSample<S>* previous) {
   using std::abs;

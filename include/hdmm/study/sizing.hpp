@@ -46,8 +46,12 @@ struct LimitCheck {
   double first_failure_t_s = 0;
 };
 
-// required beyond available by more than 1e-9 relative (a bound met exactly passes).
-bool beyondBound(double required, double available);
+// required beyond available by more than 1e-9 relative (a bound met exactly passes, e.g. the
+// voltage in field weakening). Inline: the part checks call it at every sample.
+inline constexpr double kBoundTolerance = 1e-9;
+inline bool beyondBound(double required, double available) {
+  return !(required <= available * (1 + kBoundTolerance));
+}
 // Fills utilisation (NaN when available is 0) and pass from required and available; a pass
 // clears first_failure_t_s.
 void judge(LimitCheck& c);
@@ -132,10 +136,11 @@ struct ChainPeaks {
 // The sizing row of actuator a at payload m, whose cycle's metrics are `value`; the largest
 // payloads are searched up to limit_kg (not at all when limit_kg <= 0: they stay 0). `chain`:
 // the peaks of a stream of this chain at m that the caller ran already; null: streamed here.
+// peak_power_curve false: available_peak_power_W (40 envelope points, reported only) is NaN.
 ActuatorSizing sizeActuator(const emla::EmlaParams& params, const AffineLoads& loads,
                             std::size_t actuator, double payload_kg, const Scalars& value,
                             const emla::EvaluationOptions& o, double payload_search_limit_kg,
-                            const ChainPeaks* chain = nullptr);
+                            const ChainPeaks* chain = nullptr, bool peak_power_curve = true);
 
 std::vector<ActuatorSizing> actuatorSizing(const std::vector<emla::EmlaParams>& emlas,
                                            const AffineLoads& loads, const SweepResult& sweep,

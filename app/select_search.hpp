@@ -1,0 +1,29 @@
+#pragma once
+// The search `hdmm select` runs (exhaustive or NSGA-II, selection/), its result in the form the
+// outputs take: the kept feasible designs ranked, the front marked, the rejections by reason.
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "hdmm/io/select_config.hpp"
+#include "hdmm/io/selection_output.hpp"
+#include "hdmm/support/cancellation.hpp"
+
+namespace hdmm::app {
+
+struct SearchOutcome {
+  double candidates = 0;  // the catalogue product over the actuators
+  std::size_t evaluated = 0, feasible = 0;
+  std::vector<std::pair<std::string, std::size_t>> rejected;  // largest count first
+  std::vector<io::SelectedDesign> designs;  // ranked
+  std::optional<io::SelectedDesign> closest;
+  // Parts made by the search (NSGA-II's continuous variables), which the designs point to.
+  std::shared_ptr<const void> owned_parts;
+};
+
+SearchOutcome searchDesigns(const selection::SelectionProblem& problem,
+                            const selection::Catalogue& catalogue,
+                            const io::SelectionOptions& options, const CancellationCheck& check);
+
+}  // namespace hdmm::app
