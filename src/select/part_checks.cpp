@@ -42,63 +42,63 @@ PartCheck judgedPart(PartLimit l, double required, double available, double requ
   return c;
 }
 
-// max_k demand(k) against a constant bound, with its time and the first sample beyond.
-template <class Demand>
-PartCheck peakPart(PartLimit l, std::size_t n, double dt, double available, Demand demand) {
-  double peak = 0, first = kPartNaN;
+// max_k demand(k) against a constant bound, with its time and the first sample beyond; fed
+// sample by sample, so that one pass over the duty serves several checks.
+struct PeakOf {
+  double available, peak = 0, first = kPartNaN;
   std::size_t k_peak = 0;
-  for (std::size_t k = 0; k < n; ++k) {
-    const double d = demand(k);
+  void add(std::size_t k, double d, double dt) {
     if (d > peak) peak = d, k_peak = k;
     if (std::isnan(first) && study::beyondBound(d, available)) first = static_cast<double>(k) * dt;
   }
-  return judgedPart(l, peak, available, static_cast<double>(k_peak) * dt, first);
-}
+  PartCheck judged(PartLimit l, double dt) const {
+    return judgedPart(l, peak, available, static_cast<double>(k_peak) * dt, first);
+  }
+};
 
 // demand(k) against a bound that changes along the duty (the unsupported length): the sample
 // of the highest demand / allowed binds; k_idle (the longest length) when nothing demands.
-template <class Demand, class Allowed>
-PartCheck varyingPart(PartLimit l, std::size_t n, double dt, std::size_t k_idle, Demand demand,
-                      Allowed allowed, std::size_t& k_bind) {
-  double worst = -1, first = kPartNaN;
-  k_bind = k_idle;
+struct VaryingOf {
+  double worst = -1, first = kPartNaN, required = 0, available = kPartInfinity;
+  std::size_t k_bind = 0;
   bool any = false;
-  for (std::size_t k = 0; k < n; ++k) {
-    const double d = demand(k);
-    if (!(d > 0)) continue;
-    const double a = allowed(k);
+  void add(std::size_t k, double d, double a, double dt) {
+    if (!(d > 0)) return;
     const double ratio = d / a;
-    if (!any || ratio > worst) worst = ratio, k_bind = k;
+    if (!any || ratio > worst) worst = ratio, k_bind = k, required = d, available = a;
     any = true;
     if (std::isnan(first) && study::beyondBound(d, a)) first = static_cast<double>(k) * dt;
   }
-  const double required = any ? demand(k_bind) : 0.0;
-  const double available = n ? allowed(k_bind) : kPartInfinity;
-  return judgedPart(l, required, available, static_cast<double>(k_bind) * dt, first);
-}
+  // idle_available: the bound at k_idle, for a duty with no demand.
+  PartCheck judged(PartLimit l, std::size_t n, double dt, std::size_t k_idle, double idle_available,
+                   std::size_t& k_out) const {
+    k_out = any ? k_bind : k_idle;
+    const double avail = any ? available : n ? idle_available : kPartInfinity;
+    return judgedPart(l, any ? required : 0.0, avail, static_cast<double>(k_out) * dt, first);
+  }
+};
 
 // The speed-weighted cubic sums: sum |x|^3 w and sum w, w = |speed| dt; time weights (dt) when
 // nothing turns.
 struct CubicSums {
   double cubes = 0, weights = 0;
   bool time_weighted = false;
+  void add(double x, double speed, double dt) {
+    const double a = std::abs(x), w = std::abs(speed) * dt;
+    cubes += a * a * a * w, weights += w;
+  }
   double mean() const { return weights > 0 ? std::cbrt(cubes / weights) : 0.0; }
 };
 
-template <class X, class Speed>
-CubicSums cubicSums(std::size_t n, double dt, X x, Speed speed) {
-  CubicSums s;
-  for (std::size_t k = 0; k < n; ++k) {
-    const double a = std::abs(x(k)), w = std::abs(speed(k)) * dt;
-    s.cubes += a * a * a * w, s.weights += w;
-  }
-  if (s.weights > 0) return s;
+// When nothing turned (no weight), the time-weighted sums instead.
+template <class X>
+void timeWeightedIfStill(CubicSums& s, std::size_t n, double dt, X x) {
+  if (s.weights > 0) return;
   s = CubicSums{0, 0, true};
   for (std::size_t k = 0; k < n; ++k) {
     const double a = std::abs(x(k));
     s.cubes += a * a * a * dt, s.weights += dt;
   }
-  return s;
 }
 
 // First time the running sum of |x|^3 w passes budget (NaN if it never does).
@@ -118,9 +118,16 @@ template <class Torque, class Speed>
 GearheadCheck gearheadChecks(const GearheadLimits& g, std::size_t n, double dt, Torque torque,
                              Speed speed) {
   GearheadCheck out;
-  out.checks[0] = peakPart(PartLimit::GearheadPeakTorque, n, dt, g.peak_output_torque_N_m,
-                           [&](std::size_t k) { return std::abs(torque(k)); });
-  const CubicSums sums = cubicSums(n, dt, torque, speed);
+  PeakOf peak_torque{g.peak_output_torque_N_m}, input_speed{g.max_input_speed_rad_s};
+  CubicSums sums;
+  for (std::size_t k = 0; k < n; ++k) {  // one pass for the three
+    const double t = torque(k), w = speed(k);
+    peak_torque.add(k, std::abs(t), dt);
+    sums.add(t, w, dt);
+    input_speed.add(k, std::abs(g.ratio * w), dt);
+  }
+  timeWeightedIfStill(sums, n, dt, torque);
+  out.checks[0] = peak_torque.judged(PartLimit::GearheadPeakTorque, dt);
   const double mean = sums.mean(), rated = g.rated_output_torque_N_m;
   const double budget = rated * rated * rated * sums.weights;
   const double first = study::beyondBound(mean, rated)
@@ -128,8 +135,7 @@ GearheadCheck gearheadChecks(const GearheadLimits& g, std::size_t n, double dt, 
                            : kPartNaN;
   const double cycle_end = n ? static_cast<double>(n - 1) * dt : 0.0;
   out.checks[1] = judgedPart(PartLimit::GearheadRatedTorque, mean, rated, cycle_end, first);
-  out.checks[2] = peakPart(PartLimit::GearheadInputSpeed, n, dt, g.max_input_speed_rad_s,
-                           [&](std::size_t k) { return std::abs(g.ratio * speed(k)); });
+  out.checks[2] = input_speed.judged(PartLimit::GearheadInputSpeed, dt);
   out.peak_torque_N_m = out.checks[0].required;
   out.cubic_mean_torque_N_m = mean;
   out.peak_input_speed_rad_s = out.checks[2].required;
@@ -286,8 +292,30 @@ ScrewCheck checkScrew(const ScrewLimits& s, const ScrewMounting& m, const ScrewD
   const auto length = [&](std::size_t k) { return m.unsupportedLength_m(d.stroke_m[k]); };
   out.cycle_time_s = d.cycle_time_s > 0 ? d.cycle_time_s : static_cast<double>(n) * dt;
 
+  // Both length bounds scale with 1 / L^2: their values at 1 m, once, then a division per sample.
+  const double buckling_1m = m.buckling_fraction * eulerBucklingLoad_N(s, m, 1.0);
+  const double whirling_1m = m.critical_speed_fraction * criticalSpeed_rad_s(s, m, 1.0);
+  const auto per_length_squared = [](double at_1m, double l) {
+    return l > 0 ? at_1m / (l * l) : kPartInfinity;
+  };
+  const double sign = m.pull_compresses ? -1.0 : 1.0;
+  CubicSums sums;
+  PeakOf static_load{s.static_load_rating_N / m.static_safety_factor}, nut{s.max_speed_rad_s};
+  VaryingOf buckling, whirling;
+  std::size_t k_longest = 0;
+  double longest = n ? length(0) : 0.0;
+  for (std::size_t k = 0; k < n; ++k) {  // one pass for every check but the life's first time
+    const double f = force(k), w = shaft_speed(k), l = length(k);
+    sums.add(f, w, dt);
+    static_load.add(k, std::abs(f), dt);
+    nut.add(k, w, dt);
+    if (l > longest) longest = l, k_longest = k;
+    buckling.add(k, sign * f, per_length_squared(buckling_1m, l), dt);
+    whirling.add(k, w, per_length_squared(whirling_1m, l), dt);
+  }
+  timeWeightedIfStill(sums, n, dt, force);
+
   // L10 life: F_m, the revolutions per cycle and the life in hours.
-  const CubicSums sums = cubicSums(n, dt, force, shaft_speed);
   const double c_a = s.dynamic_load_rating_N;
   out.cubic_mean_load_N = sums.mean();
   out.revolutions_per_cycle = sums.time_weighted ? 0.0 : sums.weights / kPartTwoPi;
@@ -304,33 +332,15 @@ ScrewCheck checkScrew(const ScrewLimits& s, const ScrewMounting& m, const ScrewD
   }
   out.checks[0] =
       judgedPart(PartLimit::ScrewLife, required_life_h, out.life_h, cycle_end, life_first);
-
-  out.checks[1] =
-      peakPart(PartLimit::ScrewStaticLoad, n, dt, s.static_load_rating_N / m.static_safety_factor,
-               [&](std::size_t k) { return std::abs(d.force_N[k]); });
-
-  std::size_t k_longest = 0;
-  for (std::size_t k = 1; k < n; ++k)
-    if (length(k) > length(k_longest)) k_longest = k;
+  out.checks[1] = static_load.judged(PartLimit::ScrewStaticLoad, dt);
   std::size_t k_buckling = 0, k_whirling = 0;
-  const double sign = m.pull_compresses ? -1.0 : 1.0;
-  // Both bounds scale with 1 / L^2: their values at 1 m, once, then a division per sample.
-  const double buckling_1m = m.buckling_fraction * eulerBucklingLoad_N(s, m, 1.0);
-  const double whirling_1m = m.critical_speed_fraction * criticalSpeed_rad_s(s, m, 1.0);
-  const auto per_length_squared = [&](double at_1m, std::size_t k) {
-    const double l = length(k);
-    return l > 0 ? at_1m / (l * l) : kPartInfinity;
-  };
-  out.checks[2] = varyingPart(
-      PartLimit::ScrewBuckling, n, dt, k_longest, [&](std::size_t k) { return sign * force(k); },
-      [&](std::size_t k) { return per_length_squared(buckling_1m, k); }, k_buckling);
-  out.checks[3] = varyingPart(
-      PartLimit::ScrewCriticalSpeed, n, dt, k_longest, shaft_speed,
-      [&](std::size_t k) { return per_length_squared(whirling_1m, k); }, k_whirling);
+  out.checks[2] = buckling.judged(PartLimit::ScrewBuckling, n, dt, k_longest,
+                                  per_length_squared(buckling_1m, longest), k_buckling);
+  out.checks[3] = whirling.judged(PartLimit::ScrewCriticalSpeed, n, dt, k_longest,
+                                  per_length_squared(whirling_1m, longest), k_whirling);
   out.buckling_length_m = n ? length(k_buckling) : 0.0;
   out.whirling_length_m = n ? length(k_whirling) : 0.0;
-
-  out.checks[4] = peakPart(PartLimit::ScrewNutSpeed, n, dt, s.max_speed_rad_s, shaft_speed);
+  out.checks[4] = nut.judged(PartLimit::ScrewNutSpeed, dt);
   return out;
 }
 

@@ -106,7 +106,7 @@ class SampleLanes {
   }
 
  private:
-  void mechanical(std::size_t b, emla::EmlaSample<Lanes>& out) const {
+  HDMM_FLATTEN void mechanical(std::size_t b, emla::EmlaSample<Lanes>& out) const {
     const std::size_t k0 = b * kLanes;
     const Lanes m(m_);
     const emla::LoadPoint<Lanes> load{

@@ -193,13 +193,18 @@ ActuatorSizing sizeActuator(const emla::EmlaParams& p, const AffineLoads& loads,
   // The load side: forces, speeds and the heat budget, sample by sample.
   const std::vector<double>&f0 = loads.f0_N[a], &f1 = loads.f1_N_kg[a], &v = loads.speed_m_s[a];
   const std::size_t n = f0.size();
-  std::size_t k_force = 0, k_speed = 0;
-  double sum_v2 = 0;
+  // One pass: the peak force and speed (their first samples), the RMS speed, the heat sum (the
+  // same order as the first-failure pass below, so the same number), the first sample too fast.
+  std::size_t k_force = 0, k_speed = 0, k_too_fast = n;
+  double sum_v2 = 0, heat_total = 0, f_best = n ? std::abs(f0[0] + m * f1[0]) : 0.0;
+  double v_best = n ? std::abs(v[0]) : 0.0;
   for (std::size_t k = 0; k < n; ++k) {
-    const double f = std::abs(f0[k] + m * f1[k]);
-    if (f > std::abs(f0[k_force] + m * f1[k_force])) k_force = k;
-    if (std::abs(v[k]) > std::abs(v[k_speed])) k_speed = k;
+    const double fs = f0[k] + m * f1[k], f = std::abs(fs), vk = std::abs(v[k]);
+    if (f > f_best) f_best = f, k_force = k;
+    if (vk > v_best) v_best = vk, k_speed = k;
     sum_v2 += v[k] * v[k];
+    heat_total += fs * fs;
+    if (k_too_fast == n && beyondBound(vk, s.available_speed_m_s)) k_too_fast = k;
   }
   s.rms_speed_m_s = n ? std::sqrt(sum_v2 / static_cast<double>(n)) : 0.0;
   const double f_at = f0.empty() ? 0.0 : f0[k_force] + m * f1[k_force];
@@ -224,8 +229,9 @@ ActuatorSizing sizeActuator(const emla::EmlaParams& p, const AffineLoads& loads,
   thermal.required_t_s = n ? static_cast<double>(n - 1) * dt : 0.0;
   thermal.first_failure_t_s = kNaN;
   const double budget = static_cast<double>(n) * thermal.available * thermal.available;
-  double heat = 0;
-  for (std::size_t k = 0; k < n && !std::isfinite(thermal.first_failure_t_s); ++k) {
+  double heat = 0;  // the running sum only where its total is beyond the budget (it grows)
+  const bool overheats = beyondBound(heat_total, budget);
+  for (std::size_t k = 0; overheats && k < n && !std::isfinite(thermal.first_failure_t_s); ++k) {
     const double f = f0[k] + m * f1[k];
     heat += f * f;
     if (beyondBound(heat, budget)) thermal.first_failure_t_s = static_cast<double>(k) * dt;
@@ -234,12 +240,7 @@ ActuatorSizing sizeActuator(const emla::EmlaParams& p, const AffineLoads& loads,
   speed.required = n ? std::abs(v[k_speed]) : 0.0;
   speed.available = s.available_speed_m_s;
   speed.required_t_s = static_cast<double>(k_speed) * dt;
-  speed.first_failure_t_s = kNaN;
-  for (std::size_t k = 0; k < n; ++k)
-    if (beyondBound(std::abs(v[k]), speed.available)) {
-      speed.first_failure_t_s = static_cast<double>(k) * dt;
-      break;
-    }
+  speed.first_failure_t_s = k_too_fast < n ? static_cast<double>(k_too_fast) * dt : kNaN;
 
   // The chain at the payload: peak phase current and voltage, and when they first exceed.
   ChainPeaks peaks(p);
