@@ -40,13 +40,6 @@ std::string designFileName(std::size_t rank) {
   return b.data();
 }
 
-std::vector<io::DesignActuator> designActuators(const selection::CandidateEvaluation& c) {
-  std::vector<io::DesignActuator> out;
-  for (const selection::ActuatorEvaluation& a : c.actuators)
-    out.push_back({a.emla.name, a.linear, a.bodies.barrel, a.bodies.rod, a.emla});
-  return out;
-}
-
 std::string designHeader(const io::SelectionReport& r, const io::SelectedDesign& d,
                          std::size_t rank) {
   const selection::CandidateEvaluation& c = d.evaluation;
@@ -57,19 +50,22 @@ std::string designHeader(const io::SelectionReport& r, const io::SelectedDesign&
          "parts) replace the source's.\nAt " +
          shown(r.payload_kg, "%g") + " kg: " + shown(c.energy_J, "%.10g") +
          " J per cycle, binding " + c.binding + " at " +
-         shown(c.binding_utilisation_percent, "%.2f") + " %.\nhdmm run on this file computes "
+         shown(c.binding_utilisation_percent, "%.2f") +
+         " %.\nhdmm run on this file computes "
          "the same energy and motor and drive checks at its largest payload.";
 }
 
 // What the search left, printed for people: counts, the front, the verdict.
 void printSelection(const io::SelectionReport& r) {
-  std::printf("hdmm select: %s search, %zu candidates evaluated (catalogue product %s), %zu "
-              "feasible, at %s kg, screw life %s h asked\n",
-              r.method.c_str(), r.evaluated, shown(r.candidates, "%.4g").c_str(), r.feasible,
-              shown(r.payload_kg, "%g").c_str(), shown(r.required_life_h, "%g").c_str());
+  std::printf(
+      "hdmm select: %s search, %zu candidates evaluated (catalogue product %s), %zu "
+      "feasible, at %s kg, screw life %s h asked\n",
+      r.method.c_str(), r.evaluated, shown(r.candidates, "%.4g").c_str(), r.feasible,
+      shown(r.payload_kg, "%g").c_str(), shown(r.required_life_h, "%g").c_str());
   if (!r.rejected.empty()) {
     std::printf("rejected, by binding reason:\n");
-    for (const auto& [reason, count] : r.rejected) std::printf("  %8zu  %s\n", count, reason.c_str());
+    for (const auto& [reason, count] : r.rejected)
+      std::printf("  %8zu  %s\n", count, reason.c_str());
   }
   std::size_t front = 0;
   for (const io::SelectedDesign& d : r.designs) front += d.on_front ? 1 : 0;
@@ -82,7 +78,8 @@ void printSelection(const io::SelectionReport& r) {
       if (!r.designs[i].on_front) continue;
       std::printf("%4zu %12s %9s %10s %12s  %-28s %s\n", i + 1,
                   shown(c.energy_J / 1e3, "%.3f").c_str(), shown(c.mass_kg, "%.1f").c_str(),
-                  shown(c.price_EUR, "%.0f").c_str(), shown(c.peak_dc_power_W / 1e3, "%.2f").c_str(),
+                  shown(c.price_EUR, "%.0f").c_str(),
+                  shown(c.peak_dc_power_W / 1e3, "%.2f").c_str(),
                   (c.binding + " (" + shown(c.binding_utilisation_percent, "%.1f") + ")").c_str(),
                   io::designParts(c).c_str());
     }
@@ -143,7 +140,8 @@ int runSelect(const SelectArgs& args) {
     return kExitBadInput;
   }
   if (!args.search.empty())
-    options.search = args.search == "nsga2" ? io::SearchMethod::Nsga2 : io::SearchMethod::Exhaustive;
+    options.search =
+        args.search == "nsga2" ? io::SearchMethod::Nsga2 : io::SearchMethod::Exhaustive;
   std::vector<std::string> inputs = in.input_files;
   for (const char* f : {"motors.yaml", "gearheads.yaml", "screws.yaml"})
     inputs.push_back((std::filesystem::path(args.catalogue) / f).string());
@@ -204,7 +202,7 @@ int runSelect(const SelectArgs& args) {
       if (d.config_file.empty()) continue;
       throwIfInterrupted();
       writeAtomically(dir / d.config_file, [&](std::ostream& o) {
-        io::writeDesignConfig(o, args.config, designActuators(d.evaluation),
+        io::writeDesignConfig(o, args.config, io::designActuators(d.evaluation),
                               designHeader(report, d, i + 1));
       });
     }

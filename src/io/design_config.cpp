@@ -91,6 +91,13 @@ YAML::Node emlaNode(const emla::EmlaParams& p) {
 
 }  // namespace
 
+std::vector<DesignActuator> designActuators(const selection::CandidateEvaluation& c) {
+  std::vector<DesignActuator> out;
+  for (const selection::ActuatorEvaluation& a : c.actuators)
+    out.push_back({a.emla.name, a.linear, a.bodies.barrel, a.bodies.rod, a.emla});
+  return out;
+}
+
 void writeDesignConfig(std::ostream& out, const std::string& source,
                        const std::vector<DesignActuator>& actuators, const std::string& header) {
   YAML::Node root = YAML::LoadFile(source);

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "hdmm/emla/params.hpp"
+#include "hdmm/select/candidate.hpp"
 #include "hdmm/spatial/inertia.hpp"
 
 namespace hdmm::io {
@@ -18,6 +19,9 @@ struct DesignActuator {
   SpatialInertia<double> barrel, rod;
   emla::EmlaParams emla;
 };
+
+// The bodies and EMLA of each actuator of an evaluated design.
+std::vector<DesignActuator> designActuators(const selection::CandidateEvaluation& design);
 
 // Writes the source config (already validated by io::loadStudy) with those changes, numbers at
 // 17 significant digits so that they read back bit for bit; a relative trajectory file becomes
