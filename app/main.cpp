@@ -11,6 +11,7 @@
 #include "hdmm/support/version.hpp"
 #include "interrupt.hpp"
 #include "run_command.hpp"
+#include "select_command.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"hdmm: actuator and battery requirements of electrified heavy-duty manipulators"};
@@ -21,7 +22,7 @@ int main(int argc, char** argv) {
       "Exit codes: 0 done, every output written; 2 bad input (config, flags, files, a refused "
       "--out, or a trajectory the machine cannot follow), nothing written; 3 an infeasible "
       "design under `hdmm run --require-feasible` (an actuator fails a limit; the results are "
-      "written); 4 an output or I/O problem (output path, disk space, gnuplot failing or "
+      "written), or no feasible candidate in `hdmm select` (the results are written); 4 an output or I/O problem (output path, disk space, gnuplot failing or "
       "overrunning its timeout), nothing written; 130 or 143 interrupted by SIGINT or SIGTERM, "
       "nothing written.");
   hdmm::app::KinematicsArgs kinematics;
@@ -34,6 +35,8 @@ int main(int argc, char** argv) {
   CLI::App* drive = hdmm::app::addEmlaCommand(app, emla);
   hdmm::app::CheckArgs check;
   CLI::App* geometry = hdmm::app::addCheckCommand(app, check);
+  hdmm::app::SelectArgs select;
+  CLI::App* chooser = hdmm::app::addSelectCommand(app, select);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -50,6 +53,7 @@ int main(int argc, char** argv) {
     if (map->parsed()) return hdmm::app::runEmlaMap(emla_map);
     if (drive->parsed()) return hdmm::app::runEmla(emla);
     if (geometry->parsed()) return hdmm::app::runCheck(check);
+    if (chooser->parsed()) return hdmm::app::runSelect(select);
   } catch (const hdmm::app::Interrupted& e) {
     // The staging folder is gone already (StagingDir's destructor, during the unwinding).
     const CLI::App* cmd = app.get_subcommands().front();

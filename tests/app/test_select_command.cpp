@@ -1,0 +1,144 @@
+// `hdmm select` as a process on a short duty (one turn of the reference spiral at 500 Hz) with
+// the small test catalogue: the outputs it writes; `hdmm run` on the first design of the front
+// reproducing the energy and the motor and drive checks that select reported, to 1e-12 (an
+// independent route: the full RNEA with the design's bodies loaded from its config, the payload
+// sweep's lanes); the infeasible case's exit 3 naming the closest candidate; bad input.
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include "app/cli_runner.hpp"
+
+namespace hdmm {
+namespace {
+
+using namespace test;  // cli_runner.hpp
+using nlohmann::json;
+
+const std::string kCatalogue = std::string(HDMM_TEST_DATA_DIR) + "/catalogue/small";
+
+void replaceOnce(std::string& text, const std::string& from, const std::string& to) {
+  const auto at = text.find(from);
+  ASSERT_NE(at, std::string::npos) << from;
+  text.replace(at, from.size(), to);
+}
+
+// One turn of the spiral at 500 Hz, payloads 0 and 200 kg, and a selection section.
+std::string shortSelection(const std::string& selection) {
+  std::string text = shortReferenceStudy();
+  replaceOnce(text, "turns: 4", "turns: 1");
+  replaceOnce(text, "duration_s: 25.132741228718345", "duration_s: 6.283185307179586");
+  replaceOnce(text, "sample_rate_hz: 1000", "sample_rate_hz: 500");
+  replaceOnce(text, "payload_grid_kg: {from: 0, to: 200, step: 100}",
+              "payload_grid_kg: {from: 0, to: 200, step: 200}");
+  return text + "\nselection:\n" + selection;
+}
+
+json readJson(const fs::path& p) { return json::parse(readFile(p)); }
+
+double relative(double a, double b) {
+  return std::abs(a - b) / std::max({std::abs(a), std::abs(b), 1e-300});
+}
+
+TEST(SelectCommand, WritesTheFrontAndRunReproducesItsFirstDesign) {
+  TempDir dir;
+  const fs::path config = dir.path() / "study.yaml", out = dir.path() / "selection";
+  writeFile(config, shortSelection("  required_life_h: 2000\n  keep_designs: 8\n"));
+  const Result r = runHdmm("select " + quoted(config.string()) + " --catalogue " +
+                               quoted(kCatalogue) + " --out " + quoted(out.string()),
+                           dir.path());
+  ASSERT_EQ(r.exit_code, 0) << r.err << r.out;
+  for (const char* f : {"designs.csv", "pareto.csv", "rejections.csv", "selection.json",
+                        "report.html", "pareto.svg", "pareto.png", "design_001.yaml"})
+    EXPECT_TRUE(fs::exists(out / f)) << f;
+  EXPECT_NE(r.out.find("verdict: feasible"), std::string::npos) << r.out;
+  const json s = readJson(out / "selection.json");
+  ASSERT_FALSE(s["designs"].empty());
+  EXPECT_LE(s["designs"].size(), 8u);
+  std::size_t rejected = 0;
+  for (const json& x : s["rejected"]) rejected += x["candidates"].get<std::size_t>();
+  EXPECT_EQ(rejected + s["feasible"].get<std::size_t>(), s["evaluated"].get<std::size_t>());
+  const json& first = s["designs"][0];
+  ASSERT_TRUE(first["on_front"].get<bool>());
+  ASSERT_EQ(first["config"], "design_001.yaml");
+
+  const fs::path run_out = dir.path() / "run";
+  const Result run = runHdmm("run " + quoted((out / "design_001.yaml").string()) + " --out " +
+                                 quoted(run_out.string()) + " --no-figures",
+                             dir.path());
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const json summary = readJson(run_out / "summary.json");
+  const json& last = summary["sweep"].back();
+  ASSERT_EQ(last["payload_kg"].get<double>(), s["payload_kg"].get<double>());
+  double energy = 0;
+  for (const json& a : first["actuators"]) {
+    const std::string name = a["actuator"];
+    SCOPED_TRACE(name);
+    const double e_run = last["actuators"][name]["value"]["energy_J"].get<double>();
+    EXPECT_LT(relative(e_run, a["energy_J"].get<double>()), 1e-12);
+    energy += e_run;
+    const json* sizing = nullptr;
+    for (const json& x : summary["sizing"]["actuators"])
+      if (x["actuator"] == name) sizing = &x;
+    ASSERT_NE(sizing, nullptr);
+    for (const char* limit : {"peak_force", "thermal", "speed", "voltage"}) {
+      SCOPED_TRACE(limit);
+      const json& mine = a["checks"][limit];
+      const json& theirs = (*sizing)["limits"][limit];
+      EXPECT_LT(relative(mine["utilisation_percent"].get<double>(),
+                         theirs["utilisation_percent"].get<double>()),
+                1e-12);
+      EXPECT_EQ(mine["pass"], theirs["pass"]);
+    }
+  }
+  EXPECT_LT(relative(energy, first["energy_J"].get<double>()), 1e-12);
+}
+
+TEST(SelectCommand, NothingFeasibleExitsThreeNamingTheClosest) {
+  TempDir dir;
+  const fs::path config = dir.path() / "study.yaml", out = dir.path() / "selection";
+  writeFile(config, shortSelection("  required_life_h: 1.0e12\n"));
+  const Result r =
+      runHdmm("select " + quoted(config.string()) + " --catalogue " + quoted(kCatalogue) +
+                  " --out " + quoted(out.string()) + " --no-figures",
+              dir.path());
+  ASSERT_EQ(r.exit_code, 3) << r.err << r.out;
+  EXPECT_NE(r.out.find("no candidate is feasible; the closest"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("screw L10 life"), std::string::npos) << r.out;
+  const json s = readJson(out / "selection.json");
+  EXPECT_TRUE(s["designs"].empty());
+  ASSERT_FALSE(s["closest_infeasible"].is_null());
+  EXPECT_FALSE(s["closest_infeasible"]["feasible"].get<bool>());
+}
+
+TEST(SelectCommand, BadSelectionSectionsGetOneLineAndNoOutput) {
+  TempDir dir;
+  const fs::path out = dir.path() / "selection";
+  const std::pair<std::string, std::string> cases[] = {
+      {"", "selection"},  // no section at all: the required life has no default
+      {"  required_life_h: -1\n", "selection.required_life_h: got -1"},
+      {"  required_life_h: 100\n  objectives: [energy]\n", "energy_J, mass_kg"},
+      {"  required_life_h: 100\n  objectives: [mass_kg, mass_kg]\n", "each objective once"},
+      {"  required_life_h: 100\n  nsga2: {population: 30}\n", "a multiple of 4"},
+      {"  required_life_h: 100\n  serach: nsga2\n", "search"},
+  };
+  for (const auto& [section, expected] : cases) {
+    SCOPED_TRACE(section);
+    const fs::path config = dir.path() / "bad.yaml";
+    std::string text = shortSelection(section);
+    if (section.empty()) text = shortReferenceStudy();
+    writeFile(config, text);
+    const Result r = runHdmm("select " + quoted(config.string()) + " --catalogue " +
+                                 quoted(kCatalogue) + " --out " + quoted(out.string()),
+                             dir.path());
+    EXPECT_EQ(r.exit_code, 2);
+    EXPECT_EQ(lineCount(r.err), 1) << r.err;
+    EXPECT_NE(r.err.find(expected), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("bad.yaml:"), std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(out));
+    EXPECT_FALSE(stagingLeft(out));
+  }
+}
+
+}  // namespace
+}  // namespace hdmm
