@@ -3,12 +3,16 @@
 // once per motion, one whole-machine candidate through it, and the direct route for the same
 // design (inverse dynamics at every sample for a model holding the candidate's bodies, then the
 // EMLA chain on stored series), for the ratio. Issue 13's goal: <= 2 ms per candidate and >= 50x
-// below the direct route.
+// below the direct route. NSGA-II over the sample catalogue (population 64, 100 generations, on
+// pagmo's threads; 10 generations beside it: the peak heap is the same, it grows with the
+// population and the bounded cache, not with the designs evaluated).
 #include <benchmark/benchmark.h>
 
 #include "hdmm/io/catalogue_config.hpp"
 #include "hdmm/io/study_config.hpp"
 #include "hdmm/select/candidate.hpp"
+#include "hdmm/select/nsga2_search.hpp"
+#include "support/heap_counter.hpp"
 
 namespace {
 
@@ -66,5 +70,32 @@ void BM_CandidateDirectRoute(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_CandidateDirectRoute)->Unit(benchmark::kMillisecond);
+
+void BM_Nsga2Sample(benchmark::State& state) {
+  const Selection& s = selection();
+  static const hdmm::selection::Catalogue sample =
+      hdmm::io::loadCatalogue(std::string(HDMM_CONFIG_DIR) + "/../catalogues/sample");
+  hdmm::selection::Nsga2Options o;
+  o.population = 64;
+  o.generations = static_cast<unsigned>(state.range(0));
+  o.seed = 13;
+  hdmm::selection::Nsga2Result r;
+  hdmm::bench::HeapCounter heap;
+  for (auto _ : state) {
+    r = hdmm::selection::runNsga2(s.problem, sample, o);
+    benchmark::DoNotOptimize(r.front.data());
+  }
+  state.counters["peak_heap_MB"] = heap.peakMegabytes();
+  state.counters["evaluations"] = static_cast<double>(r.evaluations);
+  state.counters["fitness_calls"] = static_cast<double>(r.fitness_calls);
+  state.counters["front"] = static_cast<double>(r.front.size());
+  state.counters["feasible_in_population"] = static_cast<double>(r.feasible_in_population);
+}
+BENCHMARK(BM_Nsga2Sample)
+    ->Arg(100)
+    ->Arg(10)
+    ->Iterations(1)
+    ->Unit(benchmark::kSecond)
+    ->UseRealTime();
 
 }  // namespace

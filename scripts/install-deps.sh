@@ -6,7 +6,7 @@
 set -euo pipefail
 packages=(build-essential cmake clang-format libeigen3-dev libyaml-cpp-dev libcli11-dev
           nlohmann-json3-dev libgtest-dev libgmock-dev libbenchmark-dev liborocos-kdl-dev
-          gnuplot-nox python3-jsonschema clang libclang-rt-dev)
+          libpagmo-dev gnuplot-nox python3-jsonschema clang libclang-rt-dev)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -55,6 +55,7 @@ add_library(hdmm
   select/part_checks.cpp
   select/candidate.cpp
   select/objectives.cpp
+  select/nsga2_search.cpp
   io/yaml_reader.cpp
   io/machine_config.cpp
   io/trajectory_config.cpp
@@ -83,5 +84,7 @@ target_include_directories(hdmm PUBLIC
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(Threads REQUIRED)
-target_link_libraries(hdmm PUBLIC Eigen3::Eigen yaml-cpp hdmm_options PRIVATE nlohmann_json::nlohmann_json Threads::Threads)
-hdmm_unity_build(hdmm kinematics/ik_stepper_general.cpp dynamics/rnea.cpp)
+# NSGA-II (select/nsga2_search.cpp); pagmo brings Boost and TBB.
+find_package(pagmo REQUIRED)
+target_link_libraries(hdmm PUBLIC Eigen3::Eigen yaml-cpp hdmm_options PRIVATE nlohmann_json::nlohmann_json Threads::Threads Pagmo::pagmo)
+hdmm_unity_build(hdmm kinematics/ik_stepper_general.cpp dynamics/rnea.cpp select/nsga2_search.cpp)
