@@ -7,6 +7,7 @@
 #include <limits>
 #include <map>
 #include <mutex>
+#include <optional>
 #include <pagmo/algorithms/nsga2.hpp>
 #include <pagmo/batch_evaluators/thread_bfe.hpp>
 #include <pagmo/bfe.hpp>
@@ -422,24 +423,34 @@ Nsga2Result runNsga2(const SelectionProblem& problem, const Catalogue& catalogue
     x_feasible.push_back(xs[i]);
     f_feasible.push_back(fs[i]);
   }
-  std::vector<Nsga2Design> kept;
-  std::vector<std::vector<double>> objectives;
-  for (const std::size_t i : nonDominated(f_feasible)) {
+  auto design = [&](const std::vector<double>& x) {
     Nsga2Design d;
-    d.actuators = udp.decode(x_feasible[i]);
+    d.actuators = udp.decode(x);
     auto parts = std::make_shared<DesignParts>(designParts(catalogue, d.actuators));
     d.evaluation = evaluateCandidate(problem, parts->emlaParts());
     d.parts = std::move(parts);
     d.objectives = objectiveValues(d.evaluation, o.objectives);
-    objectives.push_back(d.objectives);
-    kept.push_back(std::move(d));
+    return d;
+  };
+  std::vector<Nsga2Design> kept;
+  std::vector<std::vector<double>> objectives;
+  for (const std::size_t i : nonDominated(f_feasible)) {
+    kept.push_back(design(x_feasible[i]));
+    objectives.push_back(kept.back().objectives);
   }
   for (const std::size_t i : nonDominated(objectives)) r.front.push_back(std::move(kept[i]));
   std::stable_sort(r.front.begin(), r.front.end(), [](const Nsga2Design& a, const Nsga2Design& b) {
     return a.objectives < b.objectives;
   });
+  std::size_t extra = kept.size();
+  if (r.front.empty() && !xs.empty()) {  // the member of the least violation
+    const auto least = std::min_element(
+        fs.begin(), fs.end(), [](const auto& a, const auto& b) { return a.front() < b.front(); });
+    r.closest = design(xs[static_cast<std::size_t>(least - fs.begin())]);
+    ++extra;
+  }
   r.fitness_calls = pop.get_problem().get_fevals();
-  r.evaluations = udp.evaluations() + kept.size();
+  r.evaluations = udp.evaluations() + extra;
   return r;
 }
 

@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 #include "hdmm/io/catalogue_config.hpp"
@@ -289,6 +290,30 @@ TEST(Nsga2Search, ContinuousVariablesStayInTheirRangesAndReproduce) {
     EXPECT_TRUE(c.feasible());
     EXPECT_EQ(objectiveValues(c, o.objectives), d.objectives);
   }
+}
+
+// The fixture's own roller nuts miss the mounts: with the tilt fixed, no lift design of the 27
+// is feasible, and the search names the one of the least violation, that of the brute force.
+TEST(Nsga2Search, NamesTheClosestDesignWhenNoneIsFeasible) {
+  double least = std::numeric_limits<double>::infinity();
+  for (std::size_t m = 0; m < 3; ++m)
+    for (std::size_t g = 0; g < 3; ++g)
+      for (std::size_t s = 0; s < 3; ++s) {
+        const CandidateEvaluation c =
+            evaluateCandidate(problem(), small(), {{m, g, s}, {1, 0, 0}, kTelescope});
+        ASSERT_FALSE(c.feasible());
+        least = std::min(least, c.binding_utilisation_percent);
+      }
+  Nsga2Options o = searchOptions(false);
+  o.allowed[1] = {{1}, {0}, {0}};
+  o.population = 12;
+  o.generations = 10;
+  const Nsga2Result r = runNsga2(problem(), small(), o);
+  EXPECT_TRUE(r.front.empty());
+  EXPECT_EQ(r.feasible_in_population, 0u);
+  ASSERT_TRUE(r.closest.has_value());
+  EXPECT_FALSE(r.closest->evaluation.feasible());
+  EXPECT_EQ(r.closest->evaluation.binding_utilisation_percent, least);
 }
 
 TEST(Nsga2Search, RejectsBadOptionsAndStopsWhenCancelled) {

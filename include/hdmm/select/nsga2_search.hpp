@@ -8,6 +8,7 @@
 // NSGA-II has no constraints). The same seed gives the same front, serial or on threads.
 #include <cstddef>
 #include <memory>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -105,6 +106,9 @@ struct Nsga2Design {
 struct Nsga2Result {
   // The feasible non-dominated designs of the final population, by the first objective.
   std::vector<Nsga2Design> front;
+  // When no member is feasible: the one of the least violation (its binding check is what it
+  // misses).
+  std::optional<Nsga2Design> closest;
   std::size_t fitness_calls = 0;  // by pagmo
   // Candidate evaluations run: fitness calls not in the cache, the scale reference and the
   // front's final evaluation. On threads two calls of one new vector may both evaluate it.
