@@ -296,8 +296,13 @@ Nsga2Problem::Nsga2Problem(const SelectionProblem& problem, const Catalogue& cat
   for (const double v : f) S.scales.push_back(std::isfinite(v) && v != 0 ? std::abs(v) : 1.0);
 }
 
+Nsga2Problem::State& Nsga2Problem::state() const {
+  if (!state_) throw std::logic_error("Nsga2Problem: default-constructed");
+  return *state_;
+}
+
 std::vector<ActuatorDesign> Nsga2Problem::decode(const std::vector<double>& x) const {
-  const State& S = *state_;
+  const State& S = state();
   if (x.size() != S.lb.size())
     throw std::invalid_argument("Nsga2Problem: a decision vector of " + std::to_string(x.size()) +
                                 " values, " + std::to_string(S.lb.size()) + " expected");
@@ -332,7 +337,7 @@ std::vector<ActuatorDesign> Nsga2Problem::decode(const std::vector<double>& x) c
 }
 
 std::vector<double> Nsga2Problem::penalised(const CandidateEvaluation& c) const {
-  const State& S = *state_;
+  const State& S = state();
   std::vector<double> h = objectiveValues(c, S.objectives);
   if (c.feasible()) {
     for (std::size_t i = 0; i < h.size(); ++i) h[i] = h[i] / (std::abs(h[i]) + S.scales[i]);
@@ -345,8 +350,7 @@ std::vector<double> Nsga2Problem::penalised(const CandidateEvaluation& c) const 
 }
 
 std::vector<double> Nsga2Problem::fitness(const std::vector<double>& x) const {
-  if (!state_) throw std::logic_error("Nsga2Problem: default-constructed");
-  State& S = *state_;
+  State& S = state();
   if (S.cache_size > 0) {
     const std::lock_guard<std::mutex> lock(S.mutex);
     const auto it = S.cache.find(x);
@@ -367,12 +371,12 @@ std::vector<double> Nsga2Problem::fitness(const std::vector<double>& x) const {
 }
 
 std::pair<std::vector<double>, std::vector<double>> Nsga2Problem::get_bounds() const {
-  return {state_->lb, state_->ub};
+  return {state().lb, state().ub};
 }
-std::size_t Nsga2Problem::get_nobj() const { return state_->objectives.size(); }
-std::size_t Nsga2Problem::get_nix() const { return state_->nix; }
-std::size_t Nsga2Problem::evaluations() const { return state_->evaluations; }
-const std::vector<double>& Nsga2Problem::scales() const { return state_->scales; }
+std::size_t Nsga2Problem::get_nobj() const { return state().objectives.size(); }
+std::size_t Nsga2Problem::get_nix() const { return state().nix; }
+std::size_t Nsga2Problem::evaluations() const { return state().evaluations; }
+const std::vector<double>& Nsga2Problem::scales() const { return state().scales; }
 
 // ---- The run ----
 

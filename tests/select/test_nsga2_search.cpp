@@ -260,6 +260,32 @@ TEST(Nsga2Search, AGearheadBetweenTwoRatiosOfItsFrame) {
   EXPECT_EQ(s.dynamic_load_rating_N, s0.dynamic_load_rating_N);
 }
 
+// The ratio variable u in [0, 1] spans the chosen gearhead's frame log-uniformly: i = 3 (10/3)^u
+// for NPT035, 3 to 10; NPT025 at u = 1 is its i = 10; NPT005 (4 to 10) at u = ln(5/4)/ln(10/4)
+// is i = 5. The parts are fixed, so the ratios are the only dimensions.
+TEST(Nsga2Search, TheRatioVariableSpansTheFrame) {
+  auto at = [](const std::string& id) {
+    std::size_t i = 0;
+    while (sample().gearheads[i].id != id) ++i;
+    return i;
+  };
+  Nsga2Options o;
+  o.continuous.gear_ratio = true;
+  o.allowed = {
+      {{0}, {at("npt035-i3")}, {0}}, {{0}, {at("npt025-i5")}, {0}}, {{0}, {at("npt005-i5")}, {0}}};
+  const Nsga2Problem udp(problem(), sample(), o);
+  EXPECT_EQ(udp.get_bounds().first, std::vector<double>(3, 0.0));
+  EXPECT_EQ(udp.get_bounds().second, std::vector<double>(3, 1.0));
+  EXPECT_EQ(udp.get_nix(), 0u);
+  const double u5 = std::log(5.0 / 4.0) / std::log(10.0 / 4.0);
+  const auto d = udp.decode({0.0, 1.0, u5});
+  EXPECT_EQ(d[0].gear_ratio, 3.0);
+  EXPECT_EQ(d[1].gear_ratio, 10.0);
+  EXPECT_NEAR(d[2].gear_ratio, 5.0, 1e-14);
+  EXPECT_NEAR(udp.decode({0.5, 0.0, 0.0})[0].gear_ratio, std::sqrt(30.0), 1e-14);
+  EXPECT_THROW(udp.decode({0.5}), std::invalid_argument);
+}
+
 // With the continuous variables on, every design kept is feasible, its variables within their
 // ranges, and its evaluation that of its parts built again from its values.
 TEST(Nsga2Search, ContinuousVariablesStayInTheirRangesAndReproduce) {

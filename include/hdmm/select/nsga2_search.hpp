@@ -145,6 +145,7 @@ class Nsga2Problem {
 
  private:
   struct State;
+  State& state() const;
   std::shared_ptr<State> state_;  // shared by pagmo's copies (thread_bfe)
 };
 
