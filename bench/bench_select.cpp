@@ -4,8 +4,8 @@
 // design (inverse dynamics at every sample for a model holding the candidate's bodies, then the
 // EMLA chain on stored series), for the ratio. Issue 13's goal: <= 2 ms per candidate and >= 50x
 // below the direct route. NSGA-II over the sample catalogue (population 64, 100 generations, on
-// pagmo's threads; 10 generations beside it: the peak heap is the same, it grows with the
-// population and the bounded cache, not with the designs evaluated).
+// pagmo's threads; 10 generations beside it: the peak heap grows with the population and the
+// bounded cache, not with the designs evaluated).
 #include <benchmark/benchmark.h>
 
 #include "hdmm/io/catalogue_config.hpp"
@@ -79,7 +79,10 @@ void BM_Nsga2Sample(benchmark::State& state) {
   o.population = 64;
   o.generations = static_cast<unsigned>(state.range(0));
   o.seed = 13;
-  hdmm::selection::Nsga2Result r;
+  // A first population alone, so that the threads' own buffers exist before the count.
+  hdmm::selection::Nsga2Options warm = o;
+  warm.generations = 0;
+  hdmm::selection::Nsga2Result r = hdmm::selection::runNsga2(s.problem, sample, warm);
   hdmm::bench::HeapCounter heap;
   for (auto _ : state) {
     r = hdmm::selection::runNsga2(s.problem, sample, o);
