@@ -9,8 +9,9 @@ namespace hdmm::app {
 // written; 2 bad input (also a trajectory the machine cannot follow, and a refused --out: the
 // current folder or a parent of it, /, $HOME, a folder holding an input, a path that is not a
 // folder, or with --force a folder holding a file hdmm did not write); 3 an infeasible design
-// under `hdmm run --require-feasible`, or nothing feasible in `hdmm select` (outputs written); 4 I/O (also gnuplot failing or
-// overrunning its timeout); 128 + signal when interrupted (130 SIGINT, 143 SIGTERM).
+// under `hdmm run --require-feasible`, or nothing feasible in `hdmm select` (outputs written); 4
+// I/O (also gnuplot failing or overrunning its timeout); 128 + signal when interrupted (130 SIGINT,
+// 143 SIGTERM).
 inline constexpr int kExitBadInput = 2;
 inline constexpr int kExitInfeasible = 3;
 inline constexpr int kExitIo = 4;

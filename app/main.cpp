@@ -22,7 +22,8 @@ int main(int argc, char** argv) {
       "Exit codes: 0 done, every output written; 2 bad input (config, flags, files, a refused "
       "--out, or a trajectory the machine cannot follow), nothing written; 3 an infeasible "
       "design under `hdmm run --require-feasible` (an actuator fails a limit; the results are "
-      "written), or no feasible candidate in `hdmm select` (the results are written); 4 an output or I/O problem (output path, disk space, gnuplot failing or "
+      "written), or no feasible candidate in `hdmm select` (the results are written); 4 an output "
+      "or I/O problem (output path, disk space, gnuplot failing or "
       "overrunning its timeout), nothing written; 130 or 143 interrupted by SIGINT or SIGTERM, "
       "nothing written.");
   hdmm::app::KinematicsArgs kinematics;

@@ -175,6 +175,7 @@ int runSelect(const SelectArgs& args) {
       in.model, motion, in.emlas, report.payload_kg, options.required_life_h);
   problem.emla_options = in.sweep.emla;
   problem.metric_options = in.sweep.metrics;
+  if (options.duty_strokes) selection::sizeForDutyStrokes(problem);
   for (selection::ActuatorSlot& slot : problem.slots) {
     slot.body.layout = options.layout;
     slot.mounting.buckling_fixity = options.buckling_fixity;

@@ -16,7 +16,7 @@ struct SearchOutcome {
   double candidates = 0;  // the catalogue product over the actuators
   std::size_t evaluated = 0, feasible = 0;
   std::vector<std::pair<std::string, std::size_t>> rejected;  // largest count first
-  std::vector<io::SelectedDesign> designs;  // ranked
+  std::vector<io::SelectedDesign> designs;                    // ranked
   std::optional<io::SelectedDesign> closest;
   // Parts made by the search (NSGA-II's continuous variables), which the designs point to.
   std::shared_ptr<const void> owned_parts;

@@ -33,7 +33,7 @@ SelectionOptions loadSelectionOptions(const std::string& file) {
   if (!config.has("selection"))
     config.fail("selection", "a selection section (at least its required_life_h)");
   const YamlReader r = config.child("selection");
-  r.expectKeys({"required_life_h", "objectives", "search", "keep_designs", "layout",
+  r.expectKeys({"required_life_h", "objectives", "search", "keep_designs", "layout", "stroke",
                 "screw_buckling_fixity", "screw_whirling_support", "nsga2"});
   SelectionOptions o;
   o.required_life_h = r.positive("required_life_h");
@@ -62,6 +62,7 @@ SelectionOptions loadSelectionOptions(const std::string& file) {
   o.layout = r.choice("layout", {"folded", "inline"}, "folded") == "inline"
                  ? selection::EmlaLayout::Inline
                  : selection::EmlaLayout::Folded;
+  o.duty_strokes = r.choice("stroke", {"machine", "duty"}, "machine") == "duty";
   o.buckling_fixity = fixity(r, "screw_buckling_fixity");
   o.whirling_support = fixity(r, "screw_whirling_support");
   if (auto g = r.optionalChild("nsga2")) {

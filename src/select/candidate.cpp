@@ -1,10 +1,12 @@
 #include "hdmm/select/candidate.hpp"
 
+#include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
 
+#include "hdmm/study/geometry_check.hpp"
 #include "hdmm/study/sample_lanes.hpp"
 
 namespace hdmm::selection {
@@ -20,11 +22,14 @@ SelectionProblem selectionProblem(const Model& model, const IkResult& motion,
   P.payload_kg = payload_kg;
   P.required_life_h = required_life_h;
   std::vector<int> bodies;
+  const study::GeometryCheck geometry = study::checkGeometry(model, 0.0);
   for (int a = 0; a < model.nq(); ++a) {
     const Actuator& act = model.actuators[a];
     ActuatorSlot slot;
     slot.actuator = a;
-    slot.stroke_m = act.stroke_upper_m;  // the screw travels from q = 0
+    const study::ActuatorGeometry& range = geometry.actuators[static_cast<std::size_t>(a)];
+    slot.stroke_origin_m = range.low.stroke_m;
+    slot.stroke_m = range.high.stroke_m - range.low.stroke_m;
     slot.base = emlas[static_cast<std::size_t>(a)];
     // The thrust bearing fixed, the nut guided by the rod in the housing: fixed-supported, the
     // makers' case for an actuator (their factor 2 for buckling, 3.927 for whirling).
@@ -66,6 +71,15 @@ std::vector<CheckValue> checksOf(const ActuatorEvaluation& e) {
   return out;
 }
 
+void sizeForDutyStrokes(SelectionProblem& P) {
+  for (std::size_t a = 0; a < P.slots.size(); ++a) {
+    const auto [low, high] = std::minmax_element(P.stroke_m[a].begin(), P.stroke_m[a].end());
+    if (low == P.stroke_m[a].end()) continue;
+    P.slots[a].stroke_origin_m = *low;
+    P.slots[a].stroke_m = *high - *low;
+  }
+}
+
 bool CandidateEvaluation::feasible() const {
   for (const ActuatorEvaluation& a : actuators)
     if (!a.pass()) return false;
@@ -86,8 +100,8 @@ const T& entry(const std::vector<T>& list, std::size_t i, const char* what) {
 // The EMLA's bodies; a direct actuator's parts on a rod tube just as long as the travel.
 EmlaBodies slotBodies(const ActuatorSlot& slot, const EmlaPartsGeometry& g) {
   if (slot.barrel_body >= 0)
-    return emlaBodies(g, slot.stroke_m, slot.pin_length_at_zero_m, slot.rod_frame_offset_m,
-                      slot.body);
+    return emlaBodies(g, slot.stroke_m, slot.pin_length_at_zero_m + slot.stroke_origin_m,
+                      slot.rod_frame_offset_m, slot.body);
   const EmlaBodies probe = emlaBodies(g, slot.stroke_m, 0, 0, slot.body);
   return emlaBodies(g, slot.stroke_m, probe.min_pin_length_m, 0, slot.body);
 }
@@ -150,7 +164,8 @@ CandidateEvaluation evaluateCandidate(const SelectionProblem& P,
     e.fits = e.bodies.rod_tube_length_m >= e.bodies.travel_m;
     e.linear = slot.barrel_body >= 0;
     if (e.linear)  // the shortest retracted length the parts allow, of l_0
-      e.fit_utilisation_percent = 100 * e.bodies.min_pin_length_m / slot.pin_length_at_zero_m;
+      e.fit_utilisation_percent =
+          100 * e.bodies.min_pin_length_m / (slot.pin_length_at_zero_m + slot.stroke_origin_m);
     if (slot.barrel_body >= 0) {
       w.pi[static_cast<std::size_t>(slot.barrel_body)] = toParameters(e.bodies.barrel);
       w.pi[static_cast<std::size_t>(slot.rod_body)] = toParameters(e.bodies.rod);
@@ -181,7 +196,9 @@ CandidateEvaluation evaluateCandidate(const SelectionProblem& P,
     for (std::size_t k = 0; k < n; ++k) w.force_N[k] = loads.f0_N[a][k] + m * loads.f1_N_kg[a][k];
     const ScrewDuty duty{w.force_N, loads.speed_m_s[a], P.stroke_m[a], dt, 0};
     ScrewMounting mounting = slot.mounting;
-    mounting.unsupported_length_at_zero_stroke_m = e.parts.screw->nut_length_m;
+    // The nut's length at the origin, growing with the stroke from there.
+    mounting.unsupported_length_at_zero_stroke_m =
+        e.parts.screw->nut_length_m - slot.stroke_origin_m * mounting.unsupported_length_per_stroke;
     const ScrewLimits screw = screwLimits(*e.parts.screw);
     e.screw = checkScrew(screw, mounting, duty, P.required_life_h);
     e.gearhead = checkGearhead(gearheadLimits(*e.parts.gearhead), screw, duty);

@@ -21,6 +21,7 @@ struct SelectionOptions {
   SearchMethod search = SearchMethod::Exhaustive;
   std::size_t keep_designs = 20;  // the ranked feasible designs written
   selection::EmlaLayout layout = selection::EmlaLayout::Folded;
+  bool duty_strokes = false;  // stroke: duty (selection::sizeForDutyStrokes); machine otherwise
   selection::EndFixity buckling_fixity = selection::EndFixity::FixedPinned;
   selection::EndFixity whirling_support = selection::EndFixity::FixedPinned;
   std::size_t population = 64, generations = 100;  // nsga2

@@ -20,7 +20,11 @@ namespace hdmm::selection {
 struct ActuatorSlot {
   int actuator = -1;                    // in the model
   int barrel_body = -1, rod_body = -1;  // positions in the regressor's bodies; -1: direct
-  double stroke_m = 0;                  // the mechanism's stroke range (upper - lower limit)
+  // The EMLA's travel, from the stroke stroke_origin_m where it is retracted: by default the
+  // mechanism's usable stroke range (its stroke limits cut to its joint limits, as `hdmm check`).
+  double stroke_m = 0, stroke_origin_m = 0;
+  // The mounts' pin-to-pin length at stroke 0 (an EMLA retracted at the origin is that plus the
+  // origin long), and where the rod's pin lies in its frame.
   double pin_length_at_zero_m = 0, rod_frame_offset_m = 0;
   emla::EmlaParams base;  // the config's EMLA: gearbox, bus voltage, screw viscous term
   ScrewMounting mounting;
@@ -49,9 +53,16 @@ SelectionProblem selectionProblem(const Model& model, const IkResult& motion,
                                   const std::vector<emla::EmlaParams>& emlas, double payload_kg,
                                   double required_life_h);
 
+// Sizes every actuator for the strokes the duty uses, from its smallest to its largest stroke
+// on the motion, instead of the mechanism's usable range: an EMLA retracted at the duty's
+// smallest stroke, with end stops there and at the largest. Shorter EMLAs fit tighter mounts;
+// the machine then reaches only what the duty reaches.
+void sizeForDutyStrokes(SelectionProblem& problem);
+
 // One motor, gearhead and screw per actuator (indices into the catalogue).
 struct PartChoice {
   std::size_t motor = 0, gearhead = 0, screw = 0;
+  bool operator==(const PartChoice&) const = default;
 };
 
 struct ActuatorEvaluation {

@@ -1,0 +1,97 @@
+#include "select_search.hpp"
+
+#include <algorithm>
+#include <map>
+#include <thread>
+
+#include "hdmm/select/exhaustive_search.hpp"
+#include "hdmm/select/nsga2_search.hpp"
+
+namespace hdmm::app {
+namespace {
+
+std::vector<std::pair<std::string, std::size_t>> byCount(
+    const std::map<std::string, std::size_t>& counts) {
+  std::vector<std::pair<std::string, std::size_t>> v(counts.begin(), counts.end());
+  std::stable_sort(v.begin(), v.end(),
+                   [](const auto& a, const auto& b) { return a.second > b.second; });
+  return v;
+}
+
+double catalogueProduct(const selection::Catalogue& c, std::size_t actuators) {
+  const double per = static_cast<double>(c.motors.size()) *
+                     static_cast<double>(c.gearheads.size()) * static_cast<double>(c.screws.size());
+  double all = 1;
+  for (std::size_t i = 0; i < actuators; ++i) all *= per;
+  return all;
+}
+
+SearchOutcome exhaustive(const selection::SelectionProblem& problem,
+                         const selection::Catalogue& catalogue, const io::SelectionOptions& o,
+                         const CancellationCheck& check) {
+  selection::ExhaustiveOptions eo;
+  eo.objectives = o.objectives;
+  eo.keep = o.keep_designs;
+  eo.threads = std::max(1u, std::thread::hardware_concurrency());
+  eo.check = check;
+  const selection::ExhaustiveResult r = selection::exhaustiveSearch(problem, catalogue, eo);
+  SearchOutcome out;
+  out.candidates = r.designs;
+  out.evaluated = r.evaluated;
+  out.feasible = r.feasible;
+  std::map<std::string, std::size_t> reasons;
+  for (const auto& [reason, n] : r.pruned) reasons["screened out: " + reason] += n;
+  for (const auto& [reason, n] : r.rejected) reasons[reason] += n;
+  out.rejected = byCount(reasons);
+  const auto on_front = [&r](const selection::Design& d) {
+    return std::any_of(r.front.begin(), r.front.end(),
+                       [&d](const selection::Design& f) { return f.choice == d.choice; });
+  };
+  for (const selection::Design& d : r.ranked)
+    out.designs.push_back({d.evaluation, on_front(d), ""});
+  for (const selection::Design& f : r.front)  // the front is kept whole, ranked or not
+    if (std::none_of(r.ranked.begin(), r.ranked.end(),
+                     [&f](const selection::Design& d) { return d.choice == f.choice; }))
+      out.designs.push_back({f.evaluation, true, ""});
+  if (out.designs.empty() && r.has_closest) out.closest = io::SelectedDesign{r.closest.evaluation};
+  return out;
+}
+
+SearchOutcome nsga2(const selection::SelectionProblem& problem,
+                    const selection::Catalogue& catalogue, const io::SelectionOptions& o,
+                    const CancellationCheck& check) {
+  selection::Nsga2Options no;
+  no.objectives = o.objectives;
+  no.population = o.population;
+  no.generations = static_cast<unsigned>(o.generations);
+  no.seed = o.seed;
+  no.continuous.gear_ratio = no.continuous.screw_lead = no.continuous.motor_scale = o.continuous;
+  no.cancel = check;
+  const selection::Nsga2Result r = selection::runNsga2(problem, catalogue, no);
+  SearchOutcome out;
+  out.candidates = catalogueProduct(catalogue, problem.slots.size());
+  out.evaluated = r.evaluations;
+  out.feasible = r.feasible_in_population;
+  auto owned = std::make_shared<std::vector<std::shared_ptr<const selection::DesignParts>>>();
+  for (const selection::Nsga2Design& d : r.front) {
+    owned->push_back(d.parts);
+    out.designs.push_back({d.evaluation, true, ""});
+  }
+  if (r.closest) {
+    owned->push_back(r.closest->parts);
+    out.closest = io::SelectedDesign{r.closest->evaluation};
+  }
+  out.owned_parts = owned;
+  return out;
+}
+
+}  // namespace
+
+SearchOutcome searchDesigns(const selection::SelectionProblem& problem,
+                            const selection::Catalogue& catalogue,
+                            const io::SelectionOptions& options, const CancellationCheck& check) {
+  return options.search == io::SearchMethod::Nsga2 ? nsga2(problem, catalogue, options, check)
+                                                   : exhaustive(problem, catalogue, options, check);
+}
+
+}  // namespace hdmm::app
