@@ -41,6 +41,7 @@ add_library(hdmm
   emla/envelope.cpp
   study/actuator_duty.cpp
   study/actuator_stream.cpp
+  study/sample_lanes.cpp
   study/affine_loads.cpp
   study/metrics.cpp
   study/payload_study.cpp
@@ -56,11 +57,16 @@ add_library(hdmm
   select/candidate.cpp
   select/objectives.cpp
   select/exhaustive_search.cpp
+  select/nsga2_search.cpp
   io/yaml_reader.cpp
   io/machine_config.cpp
   io/trajectory_config.cpp
   io/emla_config.cpp
   io/catalogue_config.cpp
+  io/select_config.cpp
+  io/design_config.cpp
+  io/selection_output.cpp
+  io/selection_report.cpp
   io/study_config.cpp
   io/kinematics_csv.cpp
   io/efficiency_map_csv.cpp
@@ -80,5 +86,7 @@ target_include_directories(hdmm PUBLIC
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(Threads REQUIRED)
-target_link_libraries(hdmm PUBLIC Eigen3::Eigen yaml-cpp hdmm_options PRIVATE nlohmann_json::nlohmann_json Threads::Threads)
-hdmm_unity_build(hdmm kinematics/ik_stepper_general.cpp dynamics/rnea.cpp)
+# NSGA-II (select/nsga2_search.cpp); pagmo brings Boost and TBB.
+find_package(pagmo REQUIRED)
+target_link_libraries(hdmm PUBLIC Eigen3::Eigen yaml-cpp hdmm_options PRIVATE nlohmann_json::nlohmann_json Threads::Threads Pagmo::pagmo)
+hdmm_unity_build(hdmm kinematics/ik_stepper_general.cpp dynamics/rnea.cpp select/nsga2_search.cpp)

@@ -1,8 +1,13 @@
 #include "hdmm/select/candidate.hpp"
 
+#include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
+
+#include "hdmm/study/geometry_check.hpp"
+#include "hdmm/study/sample_lanes.hpp"
 
 namespace hdmm::selection {
 
@@ -17,11 +22,14 @@ SelectionProblem selectionProblem(const Model& model, const IkResult& motion,
   P.payload_kg = payload_kg;
   P.required_life_h = required_life_h;
   std::vector<int> bodies;
+  const study::GeometryCheck geometry = study::checkGeometry(model, 0.0);
   for (int a = 0; a < model.nq(); ++a) {
     const Actuator& act = model.actuators[a];
     ActuatorSlot slot;
     slot.actuator = a;
-    slot.stroke_m = act.stroke_upper_m;  // the screw travels from q = 0
+    const study::ActuatorGeometry& range = geometry.actuators[static_cast<std::size_t>(a)];
+    slot.stroke_origin_m = range.low.stroke_m;
+    slot.stroke_m = range.high.stroke_m - range.low.stroke_m;
     slot.base = emlas[static_cast<std::size_t>(a)];
     // The thrust bearing fixed, the nut guided by the rod in the housing: fixed-supported, the
     // makers' case for an actuator (their factor 2 for buckling, 3.927 for whirling).
@@ -38,7 +46,38 @@ SelectionProblem selectionProblem(const Model& model, const IkResult& motion,
     P.slots.push_back(slot);
   }
   P.regressor = bodyRegressor(model, motion, bodies);
+  static std::atomic<std::uint64_t> problems{0};
+  P.id = ++problems;
+  P.stroke_m.assign(P.slots.size(), std::vector<double>(motion.samples.size()));
+  for (std::size_t k = 0; k < motion.samples.size(); ++k)
+    for (std::size_t a = 0; a < P.slots.size(); ++a)
+      P.stroke_m[a][k] = motion.samples[k].q_m[static_cast<Eigen::Index>(a)];
   return P;
+}
+
+std::vector<CheckValue> checksOf(const ActuatorEvaluation& e) {
+  std::vector<CheckValue> out;
+  out.reserve(13);
+  if (e.linear) out.push_back({"fit", "fit", e.fit_utilisation_percent, e.fits});
+  for (const study::Limit l : study::kLimits) {
+    const study::LimitCheck& c = e.sizing.check(l);
+    out.push_back({study::limitName(l), study::limitKey(l), c.utilisation_percent, c.pass});
+  }
+  const auto part = [&out](const PartCheck& p) {
+    out.push_back({partLimitName(p.limit), partLimitKey(p.limit), p.utilisation_percent, p.pass});
+  };
+  for (const PartCheck& p : e.gearhead.checks) part(p);
+  for (const PartCheck& p : e.screw.checks) part(p);
+  return out;
+}
+
+void sizeForDutyStrokes(SelectionProblem& P) {
+  for (std::size_t a = 0; a < P.slots.size(); ++a) {
+    const auto [low, high] = std::minmax_element(P.stroke_m[a].begin(), P.stroke_m[a].end());
+    if (low == P.stroke_m[a].end()) continue;
+    P.slots[a].stroke_origin_m = *low;
+    P.slots[a].stroke_m = *high - *low;
+  }
 }
 
 bool CandidateEvaluation::feasible() const {
@@ -61,10 +100,27 @@ const T& entry(const std::vector<T>& list, std::size_t i, const char* what) {
 // The EMLA's bodies; a direct actuator's parts on a rod tube just as long as the travel.
 EmlaBodies slotBodies(const ActuatorSlot& slot, const EmlaPartsGeometry& g) {
   if (slot.barrel_body >= 0)
-    return emlaBodies(g, slot.stroke_m, slot.pin_length_at_zero_m, slot.rod_frame_offset_m,
-                      slot.body);
+    return emlaBodies(g, slot.stroke_m, slot.pin_length_at_zero_m + slot.stroke_origin_m,
+                      slot.rod_frame_offset_m, slot.body);
   const EmlaBodies probe = emlaBodies(g, slot.stroke_m, 0, 0, slot.body);
   return emlaBodies(g, slot.stroke_m, probe.min_pin_length_m, 0, slot.body);
+}
+
+// Per thread, the problem's loads that each candidate rewrites in place (no copy per candidate).
+struct Workspace {
+  std::uint64_t problem = 0;
+  study::AffineLoads loads;
+  std::vector<double> force_N, dc_power_W;
+  std::vector<InertialParameters> pi;
+};
+
+Workspace& workspace(const SelectionProblem& P) {
+  thread_local Workspace w;
+  if (w.problem != P.id) {
+    w.loads = P.regressor.base;
+    w.problem = P.id;
+  }
+  return w;
 }
 
 void consider(CandidateEvaluation& c, const std::string& actuator, const char* name,
@@ -98,45 +154,51 @@ CandidateEvaluation evaluateCandidate(const SelectionProblem& P,
     if (!p.motor || !p.gearhead || !p.screw)
       throw std::invalid_argument("evaluateCandidate: a motor, gearhead and screw per actuator");
   CandidateEvaluation c;
-  std::vector<InertialParameters> pi(P.regressor.bodies.size());
+  Workspace& w = workspace(P);
+  w.pi.assign(P.regressor.bodies.size(), InertialParameters::Zero());
   for (std::size_t i = 0; i < P.slots.size(); ++i) {
     const ActuatorSlot& slot = P.slots[i];
     ActuatorEvaluation e;
     e.parts = parts[i];
     e.bodies = slotBodies(slot, partsGeometry(e.parts));
     e.fits = e.bodies.rod_tube_length_m >= e.bodies.travel_m;
+    e.linear = slot.barrel_body >= 0;
+    if (e.linear)  // the shortest retracted length the parts allow, of l_0
+      e.fit_utilisation_percent =
+          100 * e.bodies.min_pin_length_m / (slot.pin_length_at_zero_m + slot.stroke_origin_m);
     if (slot.barrel_body >= 0) {
-      pi[static_cast<std::size_t>(slot.barrel_body)] = toParameters(e.bodies.barrel);
-      pi[static_cast<std::size_t>(slot.rod_body)] = toParameters(e.bodies.rod);
+      w.pi[static_cast<std::size_t>(slot.barrel_body)] = toParameters(e.bodies.barrel);
+      w.pi[static_cast<std::size_t>(slot.rod_body)] = toParameters(e.bodies.rod);
     }
     e.emla = assembleEmla(slot.base, e.parts, e.bodies, slot.body, P.assembly);
     e.mass_kg = emlaMass_kg(e.parts, e.bodies);
     e.price_EUR = emlaPrice_EUR(e.parts, e.bodies);
     c.actuators.push_back(std::move(e));
   }
-  const study::AffineLoads loads = loadsWithBodies(P.regressor, pi);
-  const double m = P.payload_kg;
-  std::vector<double> dc_power(loads.samples(), 0.0);
+  const study::AffineLoads& loads = w.loads;
+  loadsWithBodies(P.regressor, w.pi, w.loads);
+  const double m = P.payload_kg, dt = loads.dt_s;
+  const std::size_t n = loads.samples();
+  w.dc_power_W.assign(n, 0.0);
+  w.force_N.resize(n);
   for (std::size_t i = 0; i < P.slots.size(); ++i) {
     const ActuatorSlot& slot = P.slots[i];
     ActuatorEvaluation& e = c.actuators[i];
     const auto a = static_cast<std::size_t>(slot.actuator);
-    const study::ActuatorRun<double> run =
-        study::runActuator<double>(e.emla, loads, a, m, P.emla_options, P.metric_options);
+    // One pass of the chain, eight samples at a time: the metrics, the drive's peaks and the
+    // summed DC power.
+    const study::SampleLanesRun run = study::runInSampleLanes(e.emla, loads, a, m, P.emla_options,
+                                                              P.metric_options, &w.dc_power_W);
     e.summary = run.summary;
-    for (std::size_t k = 0; k < run.emla.size(); ++k) dc_power[k] += run.emla[k].dc_power_W;
-    e.sizing =
-        study::sizeActuator(e.emla, loads, a, m, study::asScalars(run.summary), P.emla_options, 0);
+    e.sizing = study::sizeActuator(e.emla, loads, a, m, study::asScalars(e.summary), P.emla_options,
+                                   0, &run.peaks, false);
 
-    const std::size_t n = loads.samples();
-    std::vector<double> force(n), stroke(n);
-    for (std::size_t k = 0; k < n; ++k) {
-      force[k] = loads.f0_N[a][k] + m * loads.f1_N_kg[a][k];
-      stroke[k] = P.motion->samples[k].q_m[slot.actuator];
-    }
-    const ScrewDuty duty{force, loads.speed_m_s[a], stroke, loads.dt_s, 0};
+    for (std::size_t k = 0; k < n; ++k) w.force_N[k] = loads.f0_N[a][k] + m * loads.f1_N_kg[a][k];
+    const ScrewDuty duty{w.force_N, loads.speed_m_s[a], P.stroke_m[a], dt, 0};
     ScrewMounting mounting = slot.mounting;
-    mounting.unsupported_length_at_zero_stroke_m = e.parts.screw->nut_length_m;
+    // The nut's length at the origin, growing with the stroke from there.
+    mounting.unsupported_length_at_zero_stroke_m =
+        e.parts.screw->nut_length_m - slot.stroke_origin_m * mounting.unsupported_length_per_stroke;
     const ScrewLimits screw = screwLimits(*e.parts.screw);
     e.screw = checkScrew(screw, mounting, duty, P.required_life_h);
     e.gearhead = checkGearhead(gearheadLimits(*e.parts.gearhead), screw, duty);
@@ -144,17 +206,10 @@ CandidateEvaluation evaluateCandidate(const SelectionProblem& P,
     c.energy_J += e.summary.energy_J;
     c.mass_kg += e.mass_kg;
     c.price_EUR += e.price_EUR;
-    const std::string& name = e.emla.name;
-    if (slot.barrel_body >= 0)  // the shortest retracted length the parts allow, of l_0
-      consider(c, name, "fit", 100 * e.bodies.min_pin_length_m / slot.pin_length_at_zero_m);
-    for (const study::Limit l : study::kLimits)
-      consider(c, name, study::limitName(l), e.sizing.check(l).utilisation_percent);
-    for (const PartCheck& p : e.gearhead.checks)
-      consider(c, name, partLimitName(p.limit), p.utilisation_percent);
-    for (const PartCheck& p : e.screw.checks)
-      consider(c, name, partLimitName(p.limit), p.utilisation_percent);
+    for (const CheckValue& check : checksOf(e))
+      consider(c, e.emla.name, check.name, check.utilisation_percent);
   }
-  for (const double p : dc_power) c.peak_dc_power_W = std::max(c.peak_dc_power_W, p);
+  for (const double p : w.dc_power_W) c.peak_dc_power_W = std::max(c.peak_dc_power_W, p);
   return c;
 }
 

@@ -59,8 +59,8 @@ namespace {
 // just as long as the travel).
 EmlaBodies searchSlotBodies(const ActuatorSlot& slot, const EmlaPartsGeometry& g) {
   if (slot.barrel_body >= 0)
-    return emlaBodies(g, slot.stroke_m, slot.pin_length_at_zero_m, slot.rod_frame_offset_m,
-                      slot.body);
+    return emlaBodies(g, slot.stroke_m, slot.pin_length_at_zero_m + slot.stroke_origin_m,
+                      slot.rod_frame_offset_m, slot.body);
   const EmlaBodies probe = emlaBodies(g, slot.stroke_m, 0, 0, slot.body);
   return emlaBodies(g, slot.stroke_m, probe.min_pin_length_m, 0, slot.body);
 }
@@ -90,7 +90,7 @@ SpeedDuty speedDuty(const SelectionProblem& P, int actuator) {
   d.zero.assign(v.size(), 0.0);
   d.stroke.resize(v.size());
   for (std::size_t k = 0; k < v.size(); ++k) {
-    d.stroke[k] = P.motion->samples[k].q_m[actuator];
+    d.stroke[k] = P.stroke_m[a][k];
     d.peak_speed_m_s = std::max(d.peak_speed_m_s, std::abs(v[k]));
   }
   d.duty = ScrewDuty{d.zero, v, d.stroke, P.regressor.base.dt_s, 0};
@@ -101,8 +101,11 @@ SpeedDuty speedDuty(const SelectionProblem& P, int actuator) {
 // pass, and these two are the evaluation's own (checkScrew reads only speed and stroke for them).
 std::array<ScreenCheck, 2> screwSpeedChecks(const SelectionProblem& P, int actuator,
                                             const ScrewEntry& screw, const SpeedDuty& d) {
-  ScrewMounting m = P.slots[static_cast<std::size_t>(actuator)].mounting;
-  m.unsupported_length_at_zero_stroke_m = screw.nut_length_m;
+  const ActuatorSlot& slot = P.slots[static_cast<std::size_t>(actuator)];
+  ScrewMounting m = slot.mounting;
+  // The nut's length at the origin, growing with the stroke from there (as evaluateCandidate).
+  m.unsupported_length_at_zero_stroke_m =
+      screw.nut_length_m - slot.stroke_origin_m * m.unsupported_length_per_stroke;
   const ScrewCheck c = checkScrew(screwLimits(screw), m, d.duty, P.required_life_h);
   std::array<ScreenCheck, 2> out;
   std::size_t i = 0;
@@ -130,9 +133,9 @@ std::array<ScreenCheck, 2> assemblyChecks(const SelectionProblem& P, int actuato
   std::array<ScreenCheck, 2> out;
   const bool fits = bodies.rod_tube_length_m >= bodies.travel_m;
   out[0] = {"fit",
-            slot.barrel_body >= 0
-                ? finiteOrInf(100 * bodies.min_pin_length_m / slot.pin_length_at_zero_m)
-                : 0.0,
+            slot.barrel_body >= 0 ? finiteOrInf(100 * bodies.min_pin_length_m /
+                                                (slot.pin_length_at_zero_m + slot.stroke_origin_m))
+                                  : 0.0,
             fits};
   if (!fits) {
     out[1] = {study::limitName(study::Limit::Speed), 0, true};  // not assembled: no bound

@@ -87,12 +87,6 @@ constexpr LimitText kLimitText[] = {{"peak force", "peak_force", "A"},
                                     {"voltage", "voltage", "V"}};
 }  // namespace
 
-constexpr double kBoundTolerance = 1e-9;  // relative: a bound met exactly (field weakening) passes
-
-bool beyondBound(double required, double available) {
-  return !(required <= available * (1 + kBoundTolerance));
-}
-
 void judge(LimitCheck& c) {
   c.utilisation_percent =
       c.available > 0 ? 100 * c.required / c.available : std::numeric_limits<double>::quiet_NaN();
@@ -183,7 +177,7 @@ std::string failureLine(const ActuatorSizing& s) {
 
 ActuatorSizing sizeActuator(const emla::EmlaParams& p, const AffineLoads& loads, std::size_t a,
                             double m, const Scalars& value, const emla::EvaluationOptions& o,
-                            double limit) {
+                            double limit, const ChainPeaks* chain, bool peak_power_curve) {
   const double dt = loads.dt_s;
   const unsigned peak = emla::kCurrentLimit | emla::kVoltageLimit | emla::kSpeedLimit;
   ActuatorSizing s;
@@ -199,13 +193,18 @@ ActuatorSizing sizeActuator(const emla::EmlaParams& p, const AffineLoads& loads,
   // The load side: forces, speeds and the heat budget, sample by sample.
   const std::vector<double>&f0 = loads.f0_N[a], &f1 = loads.f1_N_kg[a], &v = loads.speed_m_s[a];
   const std::size_t n = f0.size();
-  std::size_t k_force = 0, k_speed = 0;
-  double sum_v2 = 0;
+  // One pass: the peak force and speed (their first samples), the RMS speed, the heat sum (the
+  // same order as the first-failure pass below, so the same number), the first sample too fast.
+  std::size_t k_force = 0, k_speed = 0, k_too_fast = n;
+  double sum_v2 = 0, heat_total = 0, f_best = n ? std::abs(f0[0] + m * f1[0]) : 0.0;
+  double v_best = n ? std::abs(v[0]) : 0.0;
   for (std::size_t k = 0; k < n; ++k) {
-    const double f = std::abs(f0[k] + m * f1[k]);
-    if (f > std::abs(f0[k_force] + m * f1[k_force])) k_force = k;
-    if (std::abs(v[k]) > std::abs(v[k_speed])) k_speed = k;
+    const double fs = f0[k] + m * f1[k], f = std::abs(fs), vk = std::abs(v[k]);
+    if (f > f_best) f_best = f, k_force = k;
+    if (vk > v_best) v_best = vk, k_speed = k;
     sum_v2 += v[k] * v[k];
+    heat_total += fs * fs;
+    if (k_too_fast == n && beyondBound(vk, s.available_speed_m_s)) k_too_fast = k;
   }
   s.rms_speed_m_s = n ? std::sqrt(sum_v2 / static_cast<double>(n)) : 0.0;
   const double f_at = f0.empty() ? 0.0 : f0[k_force] + m * f1[k_force];
@@ -217,7 +216,8 @@ ActuatorSizing sizeActuator(const emla::EmlaParams& p, const AffineLoads& loads,
       emla::envelopeForce_N(p, emla::Quadrant::Motoring, std::min(s.rms_speed_m_s, v_env),
                             peak | emla::kOutsideContinuous, o);
   s.available_continuous_force_N = std::isfinite(cont) ? cont : 0.0;
-  for (int i = 1; i <= 40; ++i) {  // the peak envelope's largest mechanical power
+  if (!peak_power_curve) s.available_peak_power_W = kNaN;
+  for (int i = 1; i <= 40 && peak_power_curve; ++i) {  // the peak envelope's largest power
     const double vi = v_env * i / 40.0;
     const double f = emla::envelopeForce_N(p, emla::Quadrant::Motoring, vi, peak, o);
     if (std::isfinite(f)) s.available_peak_power_W = std::max(s.available_peak_power_W, f * vi);
@@ -229,8 +229,9 @@ ActuatorSizing sizeActuator(const emla::EmlaParams& p, const AffineLoads& loads,
   thermal.required_t_s = n ? static_cast<double>(n - 1) * dt : 0.0;
   thermal.first_failure_t_s = kNaN;
   const double budget = static_cast<double>(n) * thermal.available * thermal.available;
-  double heat = 0;
-  for (std::size_t k = 0; k < n && !std::isfinite(thermal.first_failure_t_s); ++k) {
+  double heat = 0;  // the running sum only where its total is beyond the budget (it grows)
+  const bool overheats = beyondBound(heat_total, budget);
+  for (std::size_t k = 0; overheats && k < n && !std::isfinite(thermal.first_failure_t_s); ++k) {
     const double f = f0[k] + m * f1[k];
     heat += f * f;
     if (beyondBound(heat, budget)) thermal.first_failure_t_s = static_cast<double>(k) * dt;
@@ -239,30 +240,17 @@ ActuatorSizing sizeActuator(const emla::EmlaParams& p, const AffineLoads& loads,
   speed.required = n ? std::abs(v[k_speed]) : 0.0;
   speed.available = s.available_speed_m_s;
   speed.required_t_s = static_cast<double>(k_speed) * dt;
-  speed.first_failure_t_s = kNaN;
-  for (std::size_t k = 0; k < n; ++k)
-    if (beyondBound(std::abs(v[k]), speed.available)) {
-      speed.first_failure_t_s = static_cast<double>(k) * dt;
-      break;
-    }
+  speed.first_failure_t_s = k_too_fast < n ? static_cast<double>(k_too_fast) * dt : kNaN;
 
   // The chain at the payload: peak phase current and voltage, and when they first exceed.
-  LimitCheck& current = s.check(Limit::PeakForce);
-  LimitCheck& voltage = s.check(Limit::Voltage);
-  current.available = p.motor.peak_current_A;
-  voltage.available = p.voltageLimit_V();
-  current.first_failure_t_s = voltage.first_failure_t_s = kNaN;
-  ActuatorStream<double> run(p, loads, a, m, o);
-  while (run.next()) {
-    const emla::EmlaSample<double>& x = run.emla();
-    const double t = static_cast<double>(run.sample()) * dt;
-    if (x.current_A > current.required) current.required = x.current_A, current.required_t_s = t;
-    if (x.voltage_V > voltage.required) voltage.required = x.voltage_V, voltage.required_t_s = t;
-    if (!std::isfinite(current.first_failure_t_s) && beyondBound(x.current_A, current.available))
-      current.first_failure_t_s = t;
-    if (!std::isfinite(voltage.first_failure_t_s) && beyondBound(x.voltage_V, voltage.available))
-      voltage.first_failure_t_s = t;
+  ChainPeaks peaks(p);
+  if (!chain) {
+    ActuatorStream<double> run(p, loads, a, m, o);
+    while (run.next()) peaks.add(run.emla(), static_cast<double>(run.sample()) * dt);
+    chain = &peaks;
   }
+  s.check(Limit::PeakForce) = chain->current;
+  s.check(Limit::Voltage) = chain->voltage;
   double highest = -1;
   for (const Limit l : kLimits) {
     LimitCheck& c = s.check(l);

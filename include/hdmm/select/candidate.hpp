@@ -5,6 +5,7 @@
 // lift), every EMLA assembled from its parts, the EMLA chain and metrics of the study, the motor
 // and drive limits of the sizing (study/sizing.hpp) and the part checks (part_checks.hpp).
 // Direct actuators (the telescope) keep the model's bodies: their parts' weight is not modelled.
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -19,7 +20,11 @@ namespace hdmm::selection {
 struct ActuatorSlot {
   int actuator = -1;                    // in the model
   int barrel_body = -1, rod_body = -1;  // positions in the regressor's bodies; -1: direct
-  double stroke_m = 0;                  // the mechanism's stroke range (upper - lower limit)
+  // The EMLA's travel, from the stroke stroke_origin_m where it is retracted: by default the
+  // mechanism's usable stroke range (its stroke limits cut to its joint limits, as `hdmm check`).
+  double stroke_m = 0, stroke_origin_m = 0;
+  // The mounts' pin-to-pin length at stroke 0 (an EMLA retracted at the origin is that plus the
+  // origin long), and where the rod's pin lies in its frame.
   double pin_length_at_zero_m = 0, rod_frame_offset_m = 0;
   emla::EmlaParams base;  // the config's EMLA: gearbox, bus voltage, screw viscous term
   ScrewMounting mounting;
@@ -30,8 +35,12 @@ struct SelectionProblem {
   const Model* model = nullptr;
   const IkResult* motion = nullptr;
   BodyRegressor regressor;
-  std::vector<ActuatorSlot> slots;  // one per actuator, in model order
-  double payload_kg = 0;            // the worst of the range: its largest
+  // The identity of the regressor, for the per-thread copy of its loads that candidates
+  // rewrite: unique per selectionProblem() call, shared by copies.
+  std::uint64_t id = 0;
+  std::vector<std::vector<double>> stroke_m;  // [actuator][sample], of the motion
+  std::vector<ActuatorSlot> slots;            // one per actuator, in model order
+  double payload_kg = 0;                      // the worst of the range: its largest
   double required_life_h = 0;
   emla::EvaluationOptions emla_options;
   study::MetricOptions metric_options;
@@ -44,16 +53,26 @@ SelectionProblem selectionProblem(const Model& model, const IkResult& motion,
                                   const std::vector<emla::EmlaParams>& emlas, double payload_kg,
                                   double required_life_h);
 
+// Sizes every actuator for the strokes the duty uses, from its smallest to its largest stroke
+// on the motion, instead of the mechanism's usable range: an EMLA retracted at the duty's
+// smallest stroke, with end stops there and at the largest. Shorter EMLAs fit tighter mounts;
+// the machine then reaches only what the duty reaches.
+void sizeForDutyStrokes(SelectionProblem& problem);
+
 // One motor, gearhead and screw per actuator (indices into the catalogue).
 struct PartChoice {
   std::size_t motor = 0, gearhead = 0, screw = 0;
+  bool operator==(const PartChoice&) const = default;
 };
 
 struct ActuatorEvaluation {
   EmlaParts parts;
   emla::EmlaParams emla;
   EmlaBodies bodies;
-  bool fits = true;  // the mounts leave the rod tube at least the travel
+  bool linear = true;  // false: a direct actuator (no mounts to fit)
+  bool fits = true;    // the mounts leave the rod tube at least the travel
+  // The shortest retracted length the parts allow, in % of the mounts' l_0 (linear only).
+  double fit_utilisation_percent = 0;
   study::MetricSummary<double> summary;
   study::ActuatorSizing sizing;  // motor and drive: peak current, thermal, speed, voltage
   GearheadCheck gearhead;
@@ -61,6 +80,18 @@ struct ActuatorEvaluation {
   double mass_kg = 0, price_EUR = 0;
   bool pass() const { return fits && sizing.pass() && gearhead.pass() && screw.pass(); }
 };
+
+// One check of one actuator as the selection reports it.
+struct CheckValue {
+  const char* name;  // "screw L10 life"
+  const char* key;   // "screw_l10_life"
+  double utilisation_percent;
+  bool pass;
+};
+
+// Every check of one actuator in a fixed order: the fit (linear actuators), the four motor and
+// drive limits of the sizing, the gearhead's three and the screw's five.
+std::vector<CheckValue> checksOf(const ActuatorEvaluation& e);
 
 struct CandidateEvaluation {
   std::vector<ActuatorEvaluation> actuators;
