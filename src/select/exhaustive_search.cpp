@@ -605,35 +605,57 @@ class Search {
     }
     std::stable_sort(order.begin(), order.end(),
                      [&top](std::size_t x, std::size_t y) { return top[x] > top[y]; });
-    std::vector<std::size_t> idx(k, 0);
-    Options opt(k);
-    std::uint64_t spent = 0;
-    while (true) {
-      bool first = true, below = true;
-      for (std::size_t m = 0; m < k; ++m) {
-        const Candidate& c = all[m][idx[m]];
-        opt[m] = c.opt;
-        first = first && c.first;
-        below = below && c.bound < g.closest_u;
-      }
-      if (below && !first && opt != g.closest.opt) {
-        if (++spent > o_.closest_limit) {
-          g.closest_exact = false;
-          return;
+    // The outermost list's entries dealt out to the workers in turn (the lowest bounds first on
+    // every one), the others enumerated under each; the closest found so far is shared.
+    const std::size_t outer = order[0];
+    std::atomic<double> best{g.closest_u};
+    std::atomic<std::uint64_t> spent{0};
+    std::atomic<bool> cut{false};
+    std::vector<GroupState> parts(workers_.size());
+    for (GroupState& p : parts) p.members = g.members;
+    const Options seen = g.closest.opt;
+    parallelFor(workers_.size(), [&](Worker& w, std::uint64_t begin, std::uint64_t end) {
+      if (begin == end) return;
+      GroupState& mine = parts[static_cast<std::size_t>(&w - workers_.data())];
+      const std::size_t step = workers_.size();
+      std::vector<std::size_t> idx(k, 0);
+      Options opt(k);
+      for (std::size_t o = static_cast<std::size_t>(begin); o < all[outer].size(); o += step) {
+        if (all[outer][o].bound >= best || cut) return;
+        std::fill(idx.begin(), idx.end(), 0);
+        idx[outer] = o;
+        while (true) {
+          bool first = true, below = true;
+          for (std::size_t m = 0; m < k; ++m) {
+            const Candidate& c = all[m][idx[m]];
+            opt[m] = c.opt;
+            first = first && c.first;
+            below = below && c.bound < best;
+          }
+          if (below && !first && opt != seen) {
+            if (++spent > o_.closest_limit) {
+              cut = true;
+              return;
+            }
+            evaluate(w, mine, opt);
+            for (double b = best; mine.closest_u < b;)
+              if (best.compare_exchange_weak(b, mine.closest_u)) break;
+          }
+          // The next combination under this entry, the last of `order` fastest; a list whose
+          // next bound is at or above the closest is done for this prefix.
+          std::size_t j = k;
+          while (j > 1) {
+            const std::size_t m = order[j - 1];
+            if (++idx[m] < all[m].size() && all[m][idx[m]].bound < best) break;
+            idx[m] = 0;
+            --j;
+          }
+          if (j <= 1) break;
         }
-        evaluate(workers_[0], g, opt);
       }
-      // The next combination, the last of `order` fastest; a list whose next bound is at or
-      // above the closest is done for this prefix.
-      std::size_t j = k;
-      while (j > 0) {
-        const std::size_t m = order[j - 1];
-        if (++idx[m] < all[m].size() && all[m][idx[m]].bound < g.closest_u) break;
-        idx[m] = 0;
-        --j;
-      }
-      if (j == 0) return;
-    }
+    });
+    for (const GroupState& p : parts) g.merge(p, o_.keep);
+    if (cut) g.closest_exact = false;
   }
 
   // The whole machine from one point per group: the options in actuator order and the additive

@@ -392,11 +392,13 @@ TEST(ExhaustiveSearch, NamesTheClosestWhenNothingIsFeasible) {
     EXPECT_FALSE(b.feasible);
     if (b.binding_u < closest->binding_u) closest = &b;
   }
-  for (const bool screen : {true, false}) {
+  for (const auto [screen, threads] :
+       {std::pair(true, 1), std::pair(false, 1), std::pair(true, 2)}) {
     ExhaustiveOptions o;
     o.screen = screen;
+    o.threads = static_cast<std::size_t>(threads);
     const ExhaustiveResult r = exhaustiveSearch(p, tiny, o);
-    SCOPED_TRACE(screen);
+    SCOPED_TRACE(std::to_string(screen) + " " + std::to_string(threads));
     EXPECT_TRUE(r.front.empty());
     EXPECT_TRUE(r.ranked.empty());
     EXPECT_EQ(r.feasible, 0u);
