@@ -392,7 +392,7 @@ TEST(ExhaustiveSearch, NamesTheClosestWhenNothingIsFeasible) {
     EXPECT_FALSE(b.feasible);
     if (b.binding_u < closest->binding_u) closest = &b;
   }
-  for (const auto [screen, threads] :
+  for (const auto& [screen, threads] :
        {std::pair(true, 1), std::pair(false, 1), std::pair(true, 2)}) {
     ExhaustiveOptions o;
     o.screen = screen;
