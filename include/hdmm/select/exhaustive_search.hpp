@@ -58,10 +58,10 @@ struct ExhaustiveOptions {
   // nothing else loads judged alone (Group::paired then counts the combinations to evaluate).
   enum class Plan { None, Screen, Alone };
   Plan plan = Plan::None;
-  // Threads evaluating at once (the joint enumeration and the members judged alone; the fixed
-  // point and the closest pass run on the caller's). Each holds a copy of the problem (its
-  // regressor: 8 x 10 x samples x bodies x actuators bytes, 24 MB on the reference duty).
-  // evaluateCandidate must be safe to call concurrently.
+  // Threads evaluating at once (the joint enumeration, the members judged alone and the closest
+  // pass, which shares the closest so far; the fixed point runs on the caller's). Each holds a copy
+  // of the problem (its regressor: 8 x 10 x samples x bodies x actuators bytes, 24 MB on the
+  // reference duty). evaluateCandidate must be safe to call concurrently.
   std::size_t threads = 1;
   CancellationCheck check;  // called before every evaluation on the caller's thread
 };
