@@ -257,7 +257,12 @@ class Search {
       R_.passed_alone += w.passed_alone;
       for (const auto& [reason, count] : w.rejected) R_.rejected[reason] += count;
     }
-    if (o_.plan == ExhaustiveOptions::Plan::None) combineGroups(groups);
+    if (o_.plan == ExhaustiveOptions::Plan::None) {
+      R_.feasible_designs = 1;
+      for (const ExhaustiveResult::Group& g : R_.groups)
+        R_.feasible_designs *= static_cast<double>(g.feasible);
+      combineGroups(groups);
+    }
     return std::move(R_);
   }
 

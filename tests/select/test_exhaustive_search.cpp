@@ -257,6 +257,7 @@ TEST(ExhaustiveSearch, FrontAndRankingEqualTheBruteForce) {
   // product of the groups'.
   EXPECT_EQ(r.groups[0].feasible * r.groups[1].feasible,
             static_cast<std::uint64_t>(feasible.size()));
+  EXPECT_EQ(r.feasible_designs, static_cast<double>(feasible.size()));
   // The tilt, which nothing else loads, is judged alone first; only its passing options pair.
   EXPECT_EQ(static_cast<double>(r.groups[0].evaluated),
             static_cast<double>(r.screened[1]) + r.groups[0].paired);
@@ -402,6 +403,7 @@ TEST(ExhaustiveSearch, NamesTheClosestWhenNothingIsFeasible) {
     EXPECT_TRUE(r.front.empty());
     EXPECT_TRUE(r.ranked.empty());
     EXPECT_EQ(r.feasible, 0u);
+    EXPECT_EQ(r.feasible_designs, 0.0);
     ASSERT_TRUE(r.has_closest);
     EXPECT_LT(relative(r.closest.evaluation.binding_utilisation_percent, closest->binding_u),
               1e-12);

@@ -114,6 +114,9 @@ struct ExhaustiveResult {
   // evaluated = feasible + passed_alone + the sum of rejected. A fixed point may evaluate a
   // combination more than once; each evaluation counts.
   std::uint64_t evaluated = 0, feasible = 0, passed_alone = 0;
+  // Feasible machine designs: the product of the groups' feasible combinations (a machine is
+  // feasible when each group's part is); of those evaluated where a group is a fixed point.
+  double feasible_designs = 0;
   std::map<std::string, std::uint64_t> rejected;
   std::uint64_t final_evaluations = 0;  // of the designs returned, in full
 };
