@@ -58,10 +58,11 @@ std::string designHeader(const io::SelectionReport& r, const io::SelectedDesign&
 // What the search left, printed for people: counts, the front, the verdict.
 void printSelection(const io::SelectionReport& r) {
   std::printf(
-      "hdmm select: %s search, %zu candidates evaluated (catalogue product %s), %zu "
-      "feasible, at %s kg, screw life %s h asked\n",
-      r.method.c_str(), r.evaluated, shown(r.candidates, "%.4g").c_str(), r.feasible,
-      shown(r.payload_kg, "%g").c_str(), shown(r.required_life_h, "%g").c_str());
+      "hdmm select: %s search, %zu evaluations (catalogue product %s designs), %s feasible "
+      "designs, at %s kg, screw life %s h asked\n",
+      r.method.c_str(), r.evaluated, shown(r.candidates, "%.4g").c_str(),
+      shown(r.feasible, "%.0f").c_str(), shown(r.payload_kg, "%g").c_str(),
+      shown(r.required_life_h, "%g").c_str());
   if (!r.rejected.empty()) {
     std::printf("rejected, by binding reason:\n");
     for (const auto& [reason, count] : r.rejected)
@@ -73,9 +74,11 @@ void printSelection(const io::SelectionReport& r) {
     std::printf("%zu designs kept, %zu on the Pareto front:\n", r.designs.size(), front);
     std::printf("%4s %12s %9s %10s %12s  %-28s %s\n", "rank", "E kJ/cycle", "mass kg", "price EUR",
                 "peak DC kW", "binding (use %)", "parts");
-    for (std::size_t i = 0; i < r.designs.size(); ++i) {
+    std::size_t shown_rows = 0;  // the first 20 of the front; all are in the files
+    for (std::size_t i = 0; i < r.designs.size() && shown_rows < 20; ++i) {
       const selection::CandidateEvaluation& c = r.designs[i].evaluation;
       if (!r.designs[i].on_front) continue;
+      ++shown_rows;
       std::printf("%4zu %12s %9s %10s %12s  %-28s %s\n", i + 1,
                   shown(c.energy_J / 1e3, "%.3f").c_str(), shown(c.mass_kg, "%.1f").c_str(),
                   shown(c.price_EUR, "%.0f").c_str(),
@@ -83,6 +86,8 @@ void printSelection(const io::SelectionReport& r) {
                   (c.binding + " (" + shown(c.binding_utilisation_percent, "%.1f") + ")").c_str(),
                   io::designParts(c).c_str());
     }
+    if (front > shown_rows)
+      std::printf("(%zu more on the front in pareto.csv)\n", front - shown_rows);
     const selection::CandidateEvaluation& best = r.designs.front().evaluation;
     std::printf("verdict: feasible; first ranked %s, binding %s at %s %%\n",
                 io::designParts(best).c_str(), best.binding.c_str(),
@@ -189,6 +194,7 @@ int runSelect(const SelectArgs& args) {
   report.candidates = found.candidates;
   report.evaluated = found.evaluated;
   report.feasible = found.feasible;
+  report.evaluations_passed = found.evaluations_passed;
   report.rejected = std::move(found.rejected);
   report.designs = std::move(found.designs);
   report.closest = std::move(found.closest);

@@ -38,7 +38,8 @@ SearchOutcome exhaustive(const selection::SelectionProblem& problem,
   SearchOutcome out;
   out.candidates = r.designs;
   out.evaluated = r.evaluated;
-  out.feasible = r.feasible;
+  out.feasible = r.feasible_designs;
+  out.evaluations_passed = r.feasible + r.passed_alone;
   std::map<std::string, std::size_t> reasons;
   for (const auto& [reason, n] : r.pruned) reasons["screened out: " + reason] += n;
   for (const auto& [reason, n] : r.rejected) reasons[reason] += n;
@@ -71,7 +72,7 @@ SearchOutcome nsga2(const selection::SelectionProblem& problem,
   SearchOutcome out;
   out.candidates = catalogueProduct(catalogue, problem.slots.size());
   out.evaluated = r.evaluations;
-  out.feasible = r.feasible_in_population;
+  out.feasible = static_cast<double>(r.feasible_in_population);
   auto owned = std::make_shared<std::vector<std::shared_ptr<const selection::DesignParts>>>();
   for (const selection::Nsga2Design& d : r.front) {
     owned->push_back(d.parts);

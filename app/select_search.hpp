@@ -1,6 +1,7 @@
 #pragma once
 // The search `hdmm select` runs (exhaustive or NSGA-II, selection/), its result in the form the
 // outputs take: the kept feasible designs ranked, the front marked, the rejections by reason.
+#include <memory>
 #include <optional>
 #include <string>
 #include <utility>
@@ -14,7 +15,11 @@ namespace hdmm::app {
 
 struct SearchOutcome {
   double candidates = 0;  // the catalogue product over the actuators
-  std::size_t evaluated = 0, feasible = 0;
+  std::size_t evaluated = 0;
+  double feasible = 0;  // machine designs (exhaustive), or of the final population (NSGA-II)
+  // Evaluations that passed every check (exhaustive: evaluated = passed + the rejected ones
+  // that were evaluated); NSGA-II does not count them: 0.
+  std::size_t evaluations_passed = 0;
   std::vector<std::pair<std::string, std::size_t>> rejected;  // largest count first
   std::vector<io::SelectedDesign> designs;                    // ranked
   std::optional<io::SelectedDesign> closest;

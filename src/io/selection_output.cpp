@@ -126,6 +126,7 @@ void writeSelectionJson(std::ostream& out, const SelectionReport& r) {
   j["candidates"] = r.candidates;
   j["evaluated"] = r.evaluated;
   j["feasible"] = r.feasible;
+  j["evaluations_passed"] = r.evaluations_passed;
   ordered_json rejected = ordered_json::array();
   for (const auto& [reason, count] : r.rejected)
     rejected.push_back({{"reason", reason}, {"candidates", count}});

@@ -88,8 +88,9 @@ void writeSelectionHtml(std::ostream& o, const SelectionReport& r, bool figure_r
     << cellNumber(r.payload_kg, "%g") << "&nbsp;kg (the largest payload of the study) and a "
     << "required screw life of " << cellNumber(r.required_life_h, "%g") << "&nbsp;h; search "
     << xmlEscaped(r.method) << ", " << r.evaluated << " candidates evaluated of "
-    << cellNumber(r.candidates, "%.4g") << " in the catalogue product, " << r.feasible
-    << " feasible, in " << cellNumber(r.search_s, "%.2f") << "&nbsp;s.</p>\n";
+    << cellNumber(r.candidates, "%.4g") << " in the catalogue product, "
+    << cellNumber(r.feasible, "%.0f") << " feasible designs, in " << cellNumber(r.search_s, "%.2f")
+    << "&nbsp;s.</p>\n";
   o << "<h2 id=\"verdict\">Verdict</h2>\n<p>";
   if (!r.designs.empty()) {
     const SelectedDesign& best = r.designs.front();

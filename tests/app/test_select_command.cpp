@@ -43,7 +43,7 @@ double relative(double a, double b) {
 TEST(SelectCommand, WritesTheFrontAndRunReproducesItsFirstDesign) {
   TempDir dir;
   const fs::path config = dir.path() / "study.yaml", out = dir.path() / "selection";
-  writeFile(config, shortSelection("  required_life_h: 2000\n  keep_designs: 8\n"));
+  writeFile(config, shortSelection("  required_life_h: 1000\n  keep_designs: 8\n  stroke: duty\n"));
   const Result r = runHdmm("select " + quoted(config.string()) + " --catalogue " +
                                quoted(kCatalogue) + " --out " + quoted(out.string()),
                            dir.path());
@@ -54,10 +54,19 @@ TEST(SelectCommand, WritesTheFrontAndRunReproducesItsFirstDesign) {
   EXPECT_NE(r.out.find("verdict: feasible"), std::string::npos) << r.out;
   const json s = readJson(out / "selection.json");
   ASSERT_FALSE(s["designs"].empty());
-  EXPECT_LE(s["designs"].size(), 8u);
+  // At most the 8 kept, and the rest of the front.
+  std::size_t front = 0;
+  for (const json& d : s["designs"]) front += d["on_front"].get<bool>();
+  EXPECT_LE(s["designs"].size(), 8u + front);
+  // Every evaluation passed or was rejected for its binding check; screened-out options were
+  // never evaluated.
   std::size_t rejected = 0;
-  for (const json& x : s["rejected"]) rejected += x["candidates"].get<std::size_t>();
-  EXPECT_EQ(rejected + s["feasible"].get<std::size_t>(), s["evaluated"].get<std::size_t>());
+  for (const json& x : s["rejected"])
+    if (x["reason"].get<std::string>().rfind("screened out: ", 0) != 0)
+      rejected += x["candidates"].get<std::size_t>();
+  EXPECT_EQ(rejected + s["evaluations_passed"].get<std::size_t>(),
+            s["evaluated"].get<std::size_t>());
+  EXPECT_GE(s["feasible"].get<double>(), static_cast<double>(s["designs"].size()));
   const json& first = s["designs"][0];
   ASSERT_TRUE(first["on_front"].get<bool>());
   ASSERT_EQ(first["config"], "design_001.yaml");
@@ -116,7 +125,7 @@ TEST(SelectCommand, BadSelectionSectionsGetOneLineAndNoOutput) {
   const fs::path out = dir.path() / "selection";
   const std::pair<std::string, std::string> cases[] = {
       {"", "selection"},  // no section at all: the required life has no default
-      {"  required_life_h: -1\n", "selection.required_life_h: got -1"},
+      {"  required_life_h: -1\n", "selection.required_life_h: got '-1'"},
       {"  required_life_h: 100\n  objectives: [energy]\n", "energy_J, mass_kg"},
       {"  required_life_h: 100\n  objectives: [mass_kg, mass_kg]\n", "each objective once"},
       {"  required_life_h: 100\n  nsga2: {population: 30}\n", "a multiple of 4"},

@@ -24,7 +24,11 @@ struct SelectionReport {
   double payload_kg = 0, required_life_h = 0;
   std::vector<selection::Objective> objectives;
   double candidates = 0;  // the whole-machine product of the catalogue (a double: it may be huge)
-  std::size_t evaluated = 0, feasible = 0;
+  std::size_t evaluated = 0;  // candidate evaluations (of coupled groups, or whole machines)
+  // Feasible machine designs (exhaustive: all of the catalogue's), or the feasible members of
+  // NSGA-II's final population.
+  double feasible = 0;
+  std::size_t evaluations_passed = 0;  // that passed every check (exhaustive only)
   std::vector<std::pair<std::string, std::size_t>> rejected;  // reason, count
   std::vector<SelectedDesign> designs;                        // feasible, best first
   std::optional<SelectedDesign> closest;  // when none is feasible: the lowest binding use
