@@ -182,7 +182,7 @@ int runEmlaMap(const EmlaMapArgs& args) {
   std::optional<OutputTarget> target;
   try {
     const io::YamlReader root = io::YamlReader::fromFile(args.config, interruptCheck());
-    root.expectKeys({"machine", "trajectory", "ik", "study", "emla", "battery"});
+    root.expectKeys({"machine", "trajectory", "ik", "study", "emla", "battery", "selection"});
     const Model model = io::loadMachine(root.child("machine"));
     emlas = io::loadEmlas(root, model);
     for (const emla::EmlaParams& p : emlas) {

@@ -23,9 +23,16 @@ void replaceOnce(std::string& text, const std::string& from, const std::string& 
   text.replace(at, from.size(), to);
 }
 
+// The short reference study without the reference's selection section (the last).
+std::string withoutSelection() {
+  std::string text = shortReferenceStudy();
+  const auto at = text.find("\nselection:");
+  return at == std::string::npos ? text : text.substr(0, at + 1);
+}
+
 // One turn of the spiral at 500 Hz, payloads 0 and 200 kg, and a selection section.
 std::string shortSelection(const std::string& selection) {
-  std::string text = shortReferenceStudy();
+  std::string text = withoutSelection();
   replaceOnce(text, "turns: 4", "turns: 1");
   replaceOnce(text, "duration_s: 25.132741228718345", "duration_s: 6.283185307179586");
   replaceOnce(text, "sample_rate_hz: 1000", "sample_rate_hz: 500");
@@ -135,7 +142,7 @@ TEST(SelectCommand, BadSelectionSectionsGetOneLineAndNoOutput) {
     SCOPED_TRACE(section);
     const fs::path config = dir.path() / "bad.yaml";
     std::string text = shortSelection(section);
-    if (section.empty()) text = shortReferenceStudy();
+    if (section.empty()) text = withoutSelection();
     writeFile(config, text);
     const Result r = runHdmm("select " + quoted(config.string()) + " --catalogue " +
                                  quoted(kCatalogue) + " --out " + quoted(out.string()),
