@@ -62,12 +62,17 @@ struct VaryingOf {
   double worst = -1, first = kPartNaN, required = 0, available = kPartInfinity;
   std::size_t k_bind = 0;
   bool any = false;
-  void add(std::size_t k, double d, double a, double dt) {
+  // Fed the demand d at a sample whose bound is at_1m / l^2 (buckling, whirling): the ratio is
+  // d l^2 / at_1m, no division per sample (inv_at_1m = 1 / at_1m); l <= 0 is unbounded.
+  void addOverLengthSquared(std::size_t k, double d, double l, double at_1m, double inv_at_1m,
+                            double dt) {
     if (!(d > 0)) return;
-    const double ratio = d / a;
-    if (!any || ratio > worst) worst = ratio, k_bind = k, required = d, available = a;
+    const double l2 = l > 0 ? l * l : 0.0, ratio = d * l2 * inv_at_1m;
+    if (!any || ratio > worst)
+      worst = ratio, k_bind = k, required = d, available = l2 > 0 ? at_1m / l2 : kPartInfinity;
     any = true;
-    if (std::isnan(first) && study::beyondBound(d, a)) first = static_cast<double>(k) * dt;
+    if (std::isnan(first) && l2 > 0 && !(d * l2 <= at_1m * (1 + study::kBoundTolerance)))
+      first = static_cast<double>(k) * dt;
   }
   // idle_available: the bound at k_idle, for a duty with no demand.
   PartCheck judged(PartLimit l, std::size_t n, double dt, std::size_t k_idle, double idle_available,
@@ -292,12 +297,14 @@ ScrewCheck checkScrew(const ScrewLimits& s, const ScrewMounting& m, const ScrewD
   const auto length = [&](std::size_t k) { return m.unsupportedLength_m(d.stroke_m[k]); };
   out.cycle_time_s = d.cycle_time_s > 0 ? d.cycle_time_s : static_cast<double>(n) * dt;
 
-  // Both length bounds scale with 1 / L^2: their values at 1 m, once, then a division per sample.
+  // Both length bounds scale with 1 / L^2: their values at 1 m, once; per sample d L^2 against
+  // them.
   const double buckling_1m = m.buckling_fraction * eulerBucklingLoad_N(s, m, 1.0);
   const double whirling_1m = m.critical_speed_fraction * criticalSpeed_rad_s(s, m, 1.0);
   const auto per_length_squared = [](double at_1m, double l) {
     return l > 0 ? at_1m / (l * l) : kPartInfinity;
   };
+  const double inv_buckling_1m = 1 / buckling_1m, inv_whirling_1m = 1 / whirling_1m;
   const double sign = m.pull_compresses ? -1.0 : 1.0;
   CubicSums sums;
   PeakOf static_load{s.static_load_rating_N / m.static_safety_factor}, nut{s.max_speed_rad_s};
@@ -310,8 +317,8 @@ ScrewCheck checkScrew(const ScrewLimits& s, const ScrewMounting& m, const ScrewD
     static_load.add(k, std::abs(f), dt);
     nut.add(k, w, dt);
     if (l > longest) longest = l, k_longest = k;
-    buckling.add(k, sign * f, per_length_squared(buckling_1m, l), dt);
-    whirling.add(k, w, per_length_squared(whirling_1m, l), dt);
+    buckling.addOverLengthSquared(k, sign * f, l, buckling_1m, inv_buckling_1m, dt);
+    whirling.addOverLengthSquared(k, w, l, whirling_1m, inv_whirling_1m, dt);
   }
   timeWeightedIfStill(sums, n, dt, force);
 
