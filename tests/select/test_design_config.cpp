@@ -9,6 +9,7 @@
 #include "hdmm/io/catalogue_config.hpp"
 #include "hdmm/io/design_config.hpp"
 #include "hdmm/io/study_config.hpp"
+#include "select/small_catalogue.hpp"
 #include "study/reference_study.hpp"
 #include "support/temp_dir.hpp"
 

@@ -10,6 +10,7 @@
 
 #include "hdmm/io/catalogue_config.hpp"
 #include "hdmm/select/exhaustive_search.hpp"
+#include "select/small_catalogue.hpp"
 #include "study/reference_study.hpp"
 
 namespace hdmm::selection {
@@ -17,11 +18,7 @@ namespace {
 
 const test::ReferenceStudy& ref() { return test::referenceStudy(); }
 
-const Catalogue& small() {
-  static const Catalogue c =
-      io::loadCatalogue(std::string(HDMM_TEST_DATA_DIR) + "/catalogue/small");
-  return c;
-}
+const Catalogue& small() { return test::smallCatalogue(); }
 
 // Every 250th sample of the 1 kHz reference motion.
 const IkResult& shortMotion() {

@@ -15,6 +15,7 @@
 
 #include "hdmm/io/catalogue_config.hpp"
 #include "hdmm/select/nsga2_search.hpp"
+#include "select/small_catalogue.hpp"
 #include "study/reference_study.hpp"
 
 namespace hdmm::selection {
@@ -22,11 +23,7 @@ namespace {
 
 const test::ReferenceStudy& ref() { return test::referenceStudy(); }
 
-const Catalogue& small() {
-  static const Catalogue c =
-      io::loadCatalogue(std::string(HDMM_TEST_DATA_DIR) + "/catalogue/small");
-  return c;
-}
+const Catalogue& small() { return test::smallCatalogue(); }
 
 const Catalogue& fitted() {
   static const Catalogue c = [] {
