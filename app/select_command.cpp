@@ -35,7 +35,7 @@ std::string shown(double v, const char* format) {
 }
 
 std::string designFileName(std::size_t rank) {
-  std::array<char, 32> b{};
+  std::array<char, 40> b{};
   std::snprintf(b.data(), b.size(), "design_%03zu.yaml", rank);
   return b.data();
 }

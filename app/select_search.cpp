@@ -54,7 +54,8 @@ SearchOutcome exhaustive(const selection::SelectionProblem& problem,
     if (std::none_of(r.ranked.begin(), r.ranked.end(),
                      [&f](const selection::Design& d) { return d.choice == f.choice; }))
       out.designs.push_back({f.evaluation, true, ""});
-  if (out.designs.empty() && r.has_closest) out.closest = io::SelectedDesign{r.closest.evaluation};
+  if (out.designs.empty() && r.has_closest)
+    out.closest = io::SelectedDesign{r.closest.evaluation, false, ""};
   return out;
 }
 
@@ -71,8 +72,11 @@ SearchOutcome nsga2(const selection::SelectionProblem& problem,
   const selection::Nsga2Result r = selection::runNsga2(problem, catalogue, no);
   SearchOutcome out;
   out.candidates = catalogueProduct(catalogue, problem.slots.size());
-  out.evaluated = r.evaluations;
+  out.evaluated = r.fitness_evaluations;
+  out.evaluations_passed = r.feasible_evaluations;
   out.feasible = static_cast<double>(r.feasible_in_population);
+  std::map<std::string, std::size_t> reasons(r.rejected.begin(), r.rejected.end());
+  out.rejected = byCount(reasons);
   auto owned = std::make_shared<std::vector<std::shared_ptr<const selection::DesignParts>>>();
   for (const selection::Nsga2Design& d : r.front) {
     owned->push_back(d.parts);
@@ -80,7 +84,7 @@ SearchOutcome nsga2(const selection::SelectionProblem& problem,
   }
   if (r.closest) {
     owned->push_back(r.closest->parts);
-    out.closest = io::SelectedDesign{r.closest->evaluation};
+    out.closest = io::SelectedDesign{r.closest->evaluation, false, ""};
   }
   out.owned_parts = owned;
   return out;

@@ -17,8 +17,8 @@ struct SearchOutcome {
   double candidates = 0;  // the catalogue product over the actuators
   std::size_t evaluated = 0;
   double feasible = 0;  // machine designs (exhaustive), or of the final population (NSGA-II)
-  // Evaluations that passed every check (exhaustive: evaluated = passed + the rejected ones
-  // that were evaluated); NSGA-II does not count them: 0.
+  // Evaluations that passed every check: evaluated = passed + the rejected ones that were
+  // evaluated (the screened-out options never are).
   std::size_t evaluations_passed = 0;
   std::vector<std::pair<std::string, std::size_t>> rejected;  // largest count first
   std::vector<io::SelectedDesign> designs;                    // ranked

@@ -205,6 +205,32 @@ struct Nsga2Problem::State {
   std::map<std::vector<double>, std::vector<double>> cache;
   std::deque<std::vector<double>> order;
   std::atomic<std::size_t> evaluations{0};
+  // Fed by fitness() under the mutex. The archive is keyed by the decision vector and keeps,
+  // of equal fitness, the smallest vector, so that its content does not depend on the order of
+  // the evaluations (pagmo's threads) unless it fills up.
+  std::size_t archive_size = 0, archive_refused = 0;
+  std::map<std::vector<double>, std::vector<double>> archive;
+  std::size_t fitness_evaluations = 0, feasible_evaluations = 0;
+  std::map<std::string, std::size_t> rejected;
+
+  void record(const std::vector<double>& x, const std::vector<double>& f,
+              const CandidateEvaluation& c) {
+    ++fitness_evaluations;
+    if (!c.feasible()) {
+      ++rejected[c.binding];
+      return;
+    }
+    ++feasible_evaluations;
+    if (archive_size == 0) return;
+    for (const auto& [ax, af] : archive)
+      if (dominates(af, f) || (af == f && ax < x)) return;
+    for (auto it = archive.begin(); it != archive.end();)
+      it = dominates(f, it->second) || it->second == f ? archive.erase(it) : std::next(it);
+    if (archive.size() < archive_size)
+      archive.emplace(x, f);
+    else
+      ++archive_refused;
+  }
 
   CandidateEvaluation evaluate(const std::vector<ActuatorDesign>& design) {
     const DesignParts parts = designParts(*catalogue, design);
@@ -246,6 +272,7 @@ Nsga2Problem::Nsga2Problem(const SelectionProblem& problem, const Catalogue& cat
   S.objectives = o.objectives;
   S.continuous = c;
   S.cache_size = o.cache_size;
+  S.archive_size = o.archive_size;
   for (std::size_t g = 0; g < cat.gearheads.size(); ++g)
     S.frame_range.push_back(frameRatioRange(cat, g));
   for (std::size_t a = 0; a < n; ++a) {
@@ -356,9 +383,11 @@ std::vector<double> Nsga2Problem::fitness(const std::vector<double>& x) const {
     const auto it = S.cache.find(x);
     if (it != S.cache.end()) return it->second;
   }
-  std::vector<double> f = penalised(S.evaluate(decode(x)));
+  const CandidateEvaluation c = S.evaluate(decode(x));
+  std::vector<double> f = penalised(c);
+  const std::lock_guard<std::mutex> lock(S.mutex);
+  S.record(x, f, c);
   if (S.cache_size > 0) {
-    const std::lock_guard<std::mutex> lock(S.mutex);
     if (S.cache.emplace(x, f).second) {
       S.order.push_back(x);
       if (S.order.size() > S.cache_size) {
@@ -377,6 +406,19 @@ std::size_t Nsga2Problem::get_nobj() const { return state().objectives.size(); }
 std::size_t Nsga2Problem::get_nix() const { return state().nix; }
 std::size_t Nsga2Problem::evaluations() const { return state().evaluations; }
 const std::vector<double>& Nsga2Problem::scales() const { return state().scales; }
+std::map<std::vector<double>, std::vector<double>> Nsga2Problem::archive() const {
+  State& S = state();
+  const std::lock_guard<std::mutex> lock(S.mutex);
+  return S.archive;
+}
+void Nsga2Problem::counts(Nsga2Result& r) const {
+  State& S = state();
+  const std::lock_guard<std::mutex> lock(S.mutex);
+  r.fitness_evaluations = S.fitness_evaluations;
+  r.feasible_evaluations = S.feasible_evaluations;
+  r.rejected = S.rejected;
+  r.archive_refused = S.archive_refused;
+}
 
 // ---- The run ----
 
@@ -414,12 +456,18 @@ Nsga2Result runNsga2(const SelectionProblem& problem, const Catalogue& catalogue
   }
   checkCancelled(o.cancel);
 
-  // The feasible members (penalised fitness below 1), distinct, their non-dominated ones
-  // (the map is increasing in each objective), evaluated again in full.
+  // The feasible members (penalised fitness below 1) of the archive and of the population,
+  // distinct, their non-dominated ones (the map is increasing in each objective), evaluated
+  // again in full.
   const auto& xs = pop.get_x();
   const auto& fs = pop.get_f();
   std::vector<std::vector<double>> x_feasible, f_feasible;
   std::set<std::vector<double>> seen;
+  for (const auto& [x, f] : udp.archive()) {  // pagmo's copies share udp's state
+    seen.insert(x);
+    x_feasible.push_back(x);
+    f_feasible.push_back(f);
+  }
   for (std::size_t i = 0; i < xs.size(); ++i) {
     if (!std::all_of(fs[i].begin(), fs[i].end(), [](double v) { return v < 1; })) continue;
     ++r.feasible_in_population;
@@ -427,6 +475,7 @@ Nsga2Result runNsga2(const SelectionProblem& problem, const Catalogue& catalogue
     x_feasible.push_back(xs[i]);
     f_feasible.push_back(fs[i]);
   }
+  udp.counts(r);
   auto design = [&](const std::vector<double>& x) {
     Nsga2Design d;
     d.actuators = udp.decode(x);

@@ -110,6 +110,30 @@ TEST(SelectCommand, WritesTheFrontAndRunReproducesItsFirstDesign) {
   EXPECT_LT(relative(energy, first["energy_J"].get<double>()), 1e-12);
 }
 
+TEST(SelectCommand, Nsga2WritesItsFrontWithEveryEvaluationAccounted) {
+  TempDir dir;
+  const fs::path config = dir.path() / "study.yaml", out = dir.path() / "selection";
+  writeFile(config, shortSelection("  required_life_h: 1000\n  stroke: duty\n"
+                                   "  nsga2: {population: 32, generations: 30, seed: 3}\n"));
+  const Result r =
+      runHdmm("select " + quoted(config.string()) + " --catalogue " + quoted(kCatalogue) +
+                  " --out " + quoted(out.string()) + " --search nsga2 --no-figures",
+              dir.path());
+  ASSERT_EQ(r.exit_code, 0) << r.err << r.out;
+  const json s = readJson(out / "selection.json");
+  EXPECT_EQ(s["method"], "nsga2");
+  ASSERT_FALSE(s["designs"].empty());
+  std::size_t rejected = 0;
+  for (const json& x : s["rejected"]) rejected += x["candidates"].get<std::size_t>();
+  EXPECT_EQ(rejected + s["evaluations_passed"].get<std::size_t>(),
+            s["evaluated"].get<std::size_t>());
+  for (const json& d : s["designs"]) {
+    EXPECT_TRUE(d["on_front"].get<bool>());
+    EXPECT_TRUE(d["feasible"].get<bool>());
+    EXPECT_TRUE(fs::exists(out / d["config"].get<std::string>()));
+  }
+}
+
 TEST(SelectCommand, NothingFeasibleExitsThreeNamingTheClosest) {
   TempDir dir;
   const fs::path config = dir.path() / "study.yaml", out = dir.path() / "selection";

@@ -164,6 +164,37 @@ TEST(Nsga2Search, TheSameSeedGivesTheSameFrontSerialOrOnThreads) {
   EXPECT_EQ(a.feasible_in_population, b.feasible_in_population);
 }
 
+// The archive keeps the front points that the final population's crowding may drop: with the
+// same seed (the archive does not change the evolution), every point of a run without it is
+// matched or dominated by a point of the run with it. The evaluations are accounted for: each
+// feasible, or rejected for its binding check, a name that brute-force designs bind on.
+TEST(Nsga2Search, TheArchiveKeepsTheFrontAndTheEvaluationsAreAccounted) {
+  Nsga2Options with = searchOptions(false), without = with;
+  with.generations = without.generations = 4;
+  without.archive_size = 0;
+  const Nsga2Result a = runNsga2(problem(), fitted(), with);
+  const Nsga2Result b = runNsga2(problem(), fitted(), without);
+  EXPECT_GE(a.front.size(), b.front.size());
+  for (const Nsga2Design& d : b.front) {
+    bool covered = false;
+    for (const Nsga2Design& e : a.front)
+      covered = covered || e.objectives == d.objectives || dominates(e.objectives, d.objectives);
+    EXPECT_TRUE(covered);
+  }
+  std::size_t rejected = 0;
+  for (const auto& [reason, n] : a.rejected) {
+    rejected += n;
+    bool seen = false;
+    for (const CandidateEvaluation& c : exhaustive().evaluations)
+      seen = seen || (!c.feasible() && c.binding == reason);
+    EXPECT_TRUE(seen) << reason;
+  }
+  EXPECT_EQ(rejected + a.feasible_evaluations, a.fitness_evaluations);
+  EXPECT_GT(a.fitness_evaluations, 0u);
+  EXPECT_EQ(a.archive_refused, 0u);
+  EXPECT_EQ(a.fitness_evaluations, b.fitness_evaluations);  // the same evolution
+}
+
 // The penalty keeps the dominance of the feasible designs and puts every infeasible one behind
 // them: the non-dominated set of the penalised fitness of all 729 designs is the exhaustive
 // front.

@@ -28,7 +28,7 @@ struct SelectionReport {
   // Feasible machine designs (exhaustive: all of the catalogue's), or the feasible members of
   // NSGA-II's final population.
   double feasible = 0;
-  std::size_t evaluations_passed = 0;  // that passed every check (exhaustive only)
+  std::size_t evaluations_passed = 0;                         // that passed every check
   std::vector<std::pair<std::string, std::size_t>> rejected;  // reason, count
   std::vector<SelectedDesign> designs;                        // feasible, best first
   std::optional<SelectedDesign> closest;  // when none is feasible: the lowest binding use

@@ -7,6 +7,7 @@
 // put behind every feasible one by a penalty that orders them by their violation (pagmo's
 // NSGA-II has no constraints). The same seed gives the same front, serial or on threads.
 #include <cstddef>
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -93,7 +94,10 @@ struct Nsga2Options {
   double crossover_probability = 0.95, crossover_eta = 10;
   double mutation_probability = 0, mutation_eta = 50;
   std::size_t cache_size = 4096;  // evaluated decision vectors remembered (FIFO), 0: none
-  CancellationCheck cancel;       // called before the first and after each generation
+  // The archive: the feasible non-dominated designs of every evaluation, not only of the final
+  // population (whose crowding may drop front points), at most this many; 0: none.
+  std::size_t archive_size = 2048;
+  CancellationCheck cancel;  // called before the first and after each generation
 };
 
 struct Nsga2Design {
@@ -104,7 +108,8 @@ struct Nsga2Design {
 };
 
 struct Nsga2Result {
-  // The feasible non-dominated designs of the final population, by the first objective.
+  // The feasible non-dominated designs of the archive and the final population, by the first
+  // objective.
   std::vector<Nsga2Design> front;
   // When no member is feasible: the one of the least violation (its binding check is what it
   // misses).
@@ -114,6 +119,12 @@ struct Nsga2Result {
   // front's final evaluation. On threads two calls of one new vector may both evaluate it.
   std::size_t evaluations = 0;
   std::size_t feasible_in_population = 0;
+  // The fitness calls' own evaluations (cache misses), the feasible ones, and the infeasible
+  // ones by their binding check ("lift: screw L10 life"): fitness_evaluations = feasible +
+  // the sum of rejected. On threads a vector evaluated twice at once counts twice.
+  std::size_t fitness_evaluations = 0, feasible_evaluations = 0;
+  std::map<std::string, std::size_t> rejected;
+  std::size_t archive_refused = 0;  // non-dominated points not taken: the archive was full
   unsigned generations = 0;
 };
 
@@ -142,6 +153,9 @@ class Nsga2Problem {
   std::vector<double> penalised(const CandidateEvaluation& c) const;
   std::size_t evaluations() const;
   const std::vector<double>& scales() const;
+  // The archive (decision vector -> penalised fitness) and the counts of the evaluations so far.
+  std::map<std::vector<double>, std::vector<double>> archive() const;
+  void counts(Nsga2Result& r) const;
 
  private:
   struct State;
