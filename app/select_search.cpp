@@ -74,7 +74,7 @@ SearchOutcome nsga2(const selection::SelectionProblem& problem,
   out.candidates = catalogueProduct(catalogue, problem.slots.size());
   out.evaluated = r.fitness_evaluations;
   out.evaluations_passed = r.feasible_evaluations;
-  out.feasible = static_cast<double>(r.feasible_in_population);
+  out.feasible = static_cast<double>(r.feasible_evaluations);
   std::map<std::string, std::size_t> reasons(r.rejected.begin(), r.rejected.end());
   out.rejected = byCount(reasons);
   auto owned = std::make_shared<std::vector<std::shared_ptr<const selection::DesignParts>>>();

@@ -16,7 +16,7 @@ namespace hdmm::app {
 struct SearchOutcome {
   double candidates = 0;  // the catalogue product over the actuators
   std::size_t evaluated = 0;
-  double feasible = 0;  // machine designs (exhaustive), or of the final population (NSGA-II)
+  double feasible = 0;  // machine designs (exhaustive), or evaluated feasible (NSGA-II)
   // Evaluations that passed every check: evaluated = passed + the rejected ones that were
   // evaluated (the screened-out options never are).
   std::size_t evaluations_passed = 0;

@@ -48,13 +48,17 @@ FigureFiles writeParetoFigure(const std::filesystem::path& dir, const SelectionR
   const bool two = r.objectives.size() >= 2;
   const Objective ox = r.objectives.front();
   const Objective oy = two ? r.objectives[1] : ox;
+  std::size_t front = 0;
+  for (const SelectedDesign& d : r.designs) front += d.on_front ? 1 : 0;
   std::ostringstream data;
   data << "$kept << EOD\n";
   for (std::size_t i = 0; i < r.designs.size(); ++i) {
     const selection::CandidateEvaluation& c = r.designs[i].evaluation;
+    // Ranks labelled: all of a front of up to 20, else the first and every tenth.
+    const bool label = r.designs[i].on_front && (front <= 20 || i % 10 == 0);
     data << (two ? gnuplotNumber(axisValue(c, ox)) : std::to_string(i + 1)) << ' '
          << gnuplotNumber(axisValue(c, oy)) << ' ' << (r.designs[i].on_front ? 1 : 0) << ' '
-         << i + 1 << '\n';
+         << i + 1 << ' ' << (label ? 1 : 0) << '\n';
   }
   data << "EOD\n";
   std::ostringstream body;
@@ -70,7 +74,7 @@ FigureFiles writeParetoFigure(const std::filesystem::path& dir, const SelectionR
           "title 'kept, dominated', \\\n"
        << "       $kept using 1:($3 == 1 ? $2 : NaN) with points pt 7 ps 1.3 lc rgb '#c0392b' "
           "title 'Pareto front', \\\n"
-       << "       $kept using 1:($3 == 1 ? $2 : NaN):(sprintf('%d', $4)) with labels offset "
+       << "       $kept using 1:($5 == 1 ? $2 : NaN):(sprintf('%d', $4)) with labels offset "
           "char 0.8,0.6 font ',10' notitle\n";
   const std::string text = data.str() + renderPasses("pareto", 900, 600, kFigureStyle, body.str());
   const FigureFiles files{dir / "pareto.gp", dir / "pareto.svg", dir / "pareto.png"};
@@ -109,7 +113,8 @@ void writeSelectionHtml(std::ostream& o, const SelectionReport& r, bool figure_r
   if (figure_rendered)
     o << "<figure><a href=\"pareto.svg\"><img src=\"pareto.png\" alt=\"Pareto front\"></a>"
       << "<figcaption>The kept feasible designs in the plane of the first two objectives; the "
-         "front in red, labelled with its rank.</figcaption></figure>\n";
+         "front in red, labelled with its rank (every tenth of a long front).</figcaption>"
+         "</figure>\n";
   else
     o << "<p class=\"note\">Figure skipped (--no-figures).</p>\n";
   o << "<table>\n<tr><th>rank</th>";

@@ -25,8 +25,8 @@ struct SelectionReport {
   std::vector<selection::Objective> objectives;
   double candidates = 0;  // the whole-machine product of the catalogue (a double: it may be huge)
   std::size_t evaluated = 0;  // candidate evaluations (of coupled groups, or whole machines)
-  // Feasible machine designs (exhaustive: all of the catalogue's), or the feasible members of
-  // NSGA-II's final population.
+  // Feasible machine designs (exhaustive: all of the catalogue's), or NSGA-II's feasible
+  // evaluations.
   double feasible = 0;
   std::size_t evaluations_passed = 0;                         // that passed every check
   std::vector<std::pair<std::string, std::size_t>> rejected;  // reason, count
