@@ -201,8 +201,8 @@ TEST(ExhaustiveSearch, ScreeningRejectsOnlyOptionsThatFailInEveryMachine) {
       const std::string check = r.reason.substr(r.reason.find(": ") + 2);
       for (std::vector<PartChoice> c : contexts) {
         c[static_cast<std::size_t>(a)] = option;
-        const ActuatorEvaluation& e =
-            evaluateCandidate(problem(), small(), c).actuators[static_cast<std::size_t>(a)];
+        const CandidateEvaluation whole = evaluateCandidate(problem(), small(), c);
+        const ActuatorEvaluation& e = whole.actuators[static_cast<std::size_t>(a)];
         SCOPED_TRACE(r.reason);
         EXPECT_FALSE(e.pass());
         if (check == "fit") {
