@@ -71,6 +71,14 @@ std::vector<CheckValue> checksOf(const ActuatorEvaluation& e) {
   return out;
 }
 
+EmlaBodies slotBodies(const ActuatorSlot& slot, const EmlaPartsGeometry& g) {
+  if (slot.barrel_body >= 0)
+    return emlaBodies(g, slot.stroke_m, slot.pin_length_at_zero_m + slot.stroke_origin_m,
+                      slot.rod_frame_offset_m, slot.body);
+  const EmlaBodies probe = emlaBodies(g, slot.stroke_m, 0, 0, slot.body);
+  return emlaBodies(g, slot.stroke_m, probe.min_pin_length_m, 0, slot.body);
+}
+
 void sizeForDutyStrokes(SelectionProblem& P) {
   for (std::size_t a = 0; a < P.slots.size(); ++a) {
     const auto [low, high] = std::minmax_element(P.stroke_m[a].begin(), P.stroke_m[a].end());
@@ -95,15 +103,6 @@ const T& entry(const std::vector<T>& list, std::size_t i, const char* what) {
                                 std::to_string(i) + " beyond the catalogue's " +
                                 std::to_string(list.size()));
   return list[i];
-}
-
-// The EMLA's bodies; a direct actuator's parts on a rod tube just as long as the travel.
-EmlaBodies slotBodies(const ActuatorSlot& slot, const EmlaPartsGeometry& g) {
-  if (slot.barrel_body >= 0)
-    return emlaBodies(g, slot.stroke_m, slot.pin_length_at_zero_m + slot.stroke_origin_m,
-                      slot.rod_frame_offset_m, slot.body);
-  const EmlaBodies probe = emlaBodies(g, slot.stroke_m, 0, 0, slot.body);
-  return emlaBodies(g, slot.stroke_m, probe.min_pin_length_m, 0, slot.body);
 }
 
 // Per thread, the problem's loads that each candidate rewrites in place (no copy per candidate).

@@ -55,16 +55,6 @@ std::vector<std::vector<int>> couplingGroups(const SelectionProblem& P) {
 
 namespace {
 
-// The slot's bodies, as evaluateCandidate builds them (a direct actuator's parts on a rod tube
-// just as long as the travel).
-EmlaBodies searchSlotBodies(const ActuatorSlot& slot, const EmlaPartsGeometry& g) {
-  if (slot.barrel_body >= 0)
-    return emlaBodies(g, slot.stroke_m, slot.pin_length_at_zero_m + slot.stroke_origin_m,
-                      slot.rod_frame_offset_m, slot.body);
-  const EmlaBodies probe = emlaBodies(g, slot.stroke_m, 0, 0, slot.body);
-  return emlaBodies(g, slot.stroke_m, probe.min_pin_length_m, 0, slot.body);
-}
-
 double finiteOrInf(double u) {
   return std::isfinite(u) ? u : std::numeric_limits<double>::infinity();
 }
@@ -128,7 +118,7 @@ std::array<ScreenCheck, 2> assemblyChecks(const SelectionProblem& P, int actuato
                                           const EmlaParts& parts, const SpeedDuty& d,
                                           double& mass_kg) {
   const ActuatorSlot& slot = P.slots[static_cast<std::size_t>(actuator)];
-  const EmlaBodies bodies = searchSlotBodies(slot, partsGeometry(parts));
+  const EmlaBodies bodies = slotBodies(slot, partsGeometry(parts));
   mass_kg = emlaMass_kg(parts, bodies);
   std::array<ScreenCheck, 2> out;
   const bool fits = bodies.rod_tube_length_m >= bodies.travel_m;

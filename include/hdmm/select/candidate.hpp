@@ -53,6 +53,10 @@ SelectionProblem selectionProblem(const Model& model, const IkResult& motion,
                                   const std::vector<emla::EmlaParams>& emlas, double payload_kg,
                                   double required_life_h);
 
+// The bodies of `g`'s parts in `slot`: on its mounts (linear), or, for a direct actuator, on a
+// rod tube just as long as the travel.
+EmlaBodies slotBodies(const ActuatorSlot& slot, const EmlaPartsGeometry& g);
+
 // Sizes every actuator for the strokes the duty uses, from its smallest to its largest stroke
 // on the motion, instead of the mechanism's usable range: an EMLA retracted at the duty's
 // smallest stroke, with end stops there and at the largest. Shorter EMLAs fit tighter mounts;
