@@ -10,6 +10,7 @@
 
 #include <chrono>
 #include <cstdio>
+#include <ctime>
 
 #include "hdmm/io/catalogue_config.hpp"
 #include "hdmm/io/study_config.hpp"
@@ -145,6 +146,41 @@ void BM_ExhaustiveSample(benchmark::State& state) {
   state.counters["front"] = static_cast<double>(r.front.size());
 }
 BENCHMARK(BM_ExhaustiveSample)->Unit(benchmark::kSecond)->Iterations(1);
+
+// The same search with the EMLAs sized for the strokes the duty uses (`stroke: duty`, as
+// configs/xs031.yaml selects), where screening leaves thousands of lift options: the lift and
+// tilt pairs reduced by the tilt's distinct bodies (docs/method.md §8.6). Counters: the options
+// after screening, the tilt's options that pass alone and their distinct bodies, the lift
+// evaluations (one per lift option and tilt body), the evaluations in all, the feasible designs
+// and the front; cpu_s is the process's CPU time (both threads), the real time the benchmark's.
+void BM_ExhaustiveSampleDuty(benchmark::State& state) {
+  const Selection& s = selection();
+  hdmm::selection::SelectionProblem problem = s.problem;
+  problem.emla_options = s.in.sweep.emla;
+  problem.metric_options = s.in.sweep.metrics;
+  hdmm::selection::sizeForDutyStrokes(problem);
+  hdmm::selection::ExhaustiveOptions o;
+  o.threads = 2;
+  hdmm::selection::ExhaustiveResult r;
+  const std::clock_t c0 = std::clock();
+  for (auto _ : state) {
+    r = hdmm::selection::exhaustiveSearch(problem, sampleCatalogue(), o);
+    benchmark::DoNotOptimize(r.front.data());
+  }
+  state.counters["cpu_s"] = static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC;
+  state.counters["options"] = static_cast<double>(r.options.at(0));
+  for (std::size_t a = 0; a < r.screened.size(); ++a)
+    state.counters["screened_" + std::to_string(a)] = static_cast<double>(r.screened[a]);
+  const auto& g = r.groups.at(0);
+  state.counters["passed_alone"] = static_cast<double>(r.passed_alone);
+  state.counters["pairs"] = g.paired;
+  state.counters["tilt_bodies"] = static_cast<double>(g.bodies);
+  state.counters["reduced"] = g.reduced ? 1 : 0;
+  state.counters["evaluated"] = static_cast<double>(r.evaluated);
+  state.counters["feasible_designs"] = r.feasible_designs;
+  state.counters["front"] = static_cast<double>(r.front.size());
+}
+BENCHMARK(BM_ExhaustiveSampleDuty)->Unit(benchmark::kSecond)->Iterations(1)->UseRealTime();
 void BM_Nsga2Sample(benchmark::State& state) {
   const Selection& s = selection();
   static const hdmm::selection::Catalogue sample =

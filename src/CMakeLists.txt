@@ -55,6 +55,7 @@ add_library(hdmm
   select/emla_assembly.cpp
   select/part_checks.cpp
   select/candidate.cpp
+  select/actuator_evaluation.cpp
   select/objectives.cpp
   select/exhaustive_search.cpp
   select/nsga2_search.cpp

@@ -3,11 +3,14 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <cstring>
 #include <exception>
 #include <limits>
 #include <numeric>
 #include <stdexcept>
 #include <thread>
+
+#include "hdmm/select/actuator_evaluation.hpp"
 
 namespace hdmm::selection {
 
@@ -239,7 +242,7 @@ class Search {
     }
     const std::size_t threads = std::max<std::size_t>(o_.threads, 1);
     workers_.reserve(threads);
-    for (std::size_t t = 0; t < threads; ++t) workers_.push_back({P_, {}, t == 0, 0, 0, 0, {}});
+    for (std::size_t t = 0; t < threads; ++t) workers_.push_back({P_, {}, t == 0, 0, 0, 0, {}, {}});
     for (std::size_t g = 0; g < groups.size(); ++g) searchGroup(g, groups[g]);
     for (const Worker& w : workers_) {
       R_.evaluated += w.evaluated;
@@ -348,6 +351,7 @@ class Search {
     bool checks = false;  // calls the cancellation check (the caller's thread only)
     std::uint64_t evaluated = 0, feasible = 0, passed_alone = 0;
     std::map<std::string, std::uint64_t> rejected;
+    ActuatorWorkspace single;  // evaluateActuator's buffers
   };
   struct Stopped {};  // another thread failed or was cancelled
 
@@ -518,6 +522,247 @@ class Search {
     bool first = false;
   };
 
+  // Step 3's reduction by bodies. In a group of two whose member s nothing else loads, the other
+  // member r is loaded by s only through s's bodies: r's loads are f0 + Y p with p the
+  // parameters of the regressor's columns of r, and those of s's bodies are the only part of p
+  // that s's option sets. Two options of s with the same such parameters (to the bit) give r the
+  // same loads, so the same evaluation, to the bit; and s's own evaluation does not depend on r
+  // (self-contained). A pair's evaluation is then r's given s's body class and s's alone: r is
+  // evaluated once per distinct class, not once per option of s (the body model reads the
+  // motor's mass and size, the gearhead's mass and length and the screw's diameter, mass and nut,
+  // not the ratio or the lead). The index of s in `members`, or -1 when this does not apply (or
+  // the peak DC power, which sums over the actuators, is an objective).
+  int bodySource(const std::vector<int>& members) const {
+    if (!o_.reduce_by_bodies || peak_dc_ || members.size() != 2) return -1;
+    const bool s0 = selfContained(members[0]), s1 = selfContained(members[1]);
+    if (s0 == s1) return -1;
+    return s0 ? 0 : 1;
+  }
+
+  struct BodyClasses {
+    std::vector<std::size_t> rep;                   // an option of s per class (its first)
+    std::vector<std::vector<std::size_t>> members;  // per class: indices into `all[s]` that passed
+    std::vector<std::vector<InertialParameters>> pi;  // per class: s's bodies, the rest zero
+    std::vector<std::array<double, 3>> parts;         // per index of all[s]: its objectives alone
+    std::vector<double> u;                            // per index of all[s]: its utilisation alone
+    std::vector<std::size_t> opt;                     // per index of all[s]: the option
+  };
+
+  // The options of s that passed alone, in classes of equal parameters in r's columns.
+  BodyClasses bodyClasses(int r, int s, const std::vector<Candidate>& options,
+                          const std::vector<std::array<double, 3>>& parts) const {
+    BodyClasses out;
+    const ActuatorSlot& slot = P_.slots[static_cast<std::size_t>(s)];
+    const BodyRegressor::Columns& cols =
+        P_.regressor
+            .columns[static_cast<std::size_t>(P_.slots[static_cast<std::size_t>(r)].actuator)];
+    std::map<std::vector<std::uint64_t>, std::size_t> index;
+    std::vector<InertialParameters> pi(P_.regressor.bodies.size(), InertialParameters::Zero());
+    for (std::size_t j = 0; j < options.size(); ++j) {
+      out.parts.push_back(j < parts.size() ? parts[j] : std::array<double, 3>{});
+      out.u.push_back(options[j].bound);
+      out.opt.push_back(options[j].opt);
+      if (!options[j].first) continue;
+      setSlotParameters(P_, static_cast<std::size_t>(s),
+                        catalogueParts(cat_, decode(options[j].opt)), pi);
+      std::vector<std::uint64_t> key;  // bit patterns: -0.0 and 0.0 apart, as the products are
+      for (const auto& [body, param] : cols.source)
+        if (body == slot.barrel_body || body == slot.rod_body) {
+          std::uint64_t bits = 0;
+          const double v = pi[static_cast<std::size_t>(body)](param);
+          std::memcpy(&bits, &v, sizeof bits);
+          key.push_back(bits);
+        }
+      const auto [it, added] = index.try_emplace(std::move(key), out.rep.size());
+      if (added) {
+        out.rep.push_back(options[j].opt);
+        out.members.emplace_back();
+        out.pi.push_back(pi);
+      }
+      out.members[it->second].push_back(j);
+    }
+    return out;
+  }
+
+  // f is dominated with margin by q: q no worse in every objective and better in one by more
+  // than the rounding of adding any other part of at most `other` (in magnitude) to both, so that
+  // every sum with f is strictly dominated by the same sum with q: with x < y exact and
+  // y - x > ulp(max(|x|, |y|)), fl(x) < fl(y); rounding is monotone, so x <= y gives
+  // fl(x) <= fl(y).
+  static bool dominatesWithMargin(const std::vector<double>& q, const std::vector<double>& f,
+                                  const std::vector<double>& other) {
+    bool better = false;
+    for (std::size_t j = 0; j < q.size(); ++j) {
+      if (q[j] > f[j]) return false;
+      const double margin = (std::abs(f[j]) + other[j]) * 0x1p-50;
+      if (f[j] - q[j] > margin) better = true;
+    }
+    return better;
+  }
+
+  // Indices of `values` not dominated with margin by another of them.
+  static std::vector<std::size_t> marginFront(const std::vector<std::vector<double>>& values,
+                                              const std::vector<double>& other) {
+    std::vector<std::size_t> front;
+    for (std::size_t i = 0; i < values.size(); ++i) {
+      bool dominated = false;
+      for (const std::size_t f : front)
+        if (dominatesWithMargin(values[f], values[i], other)) {
+          dominated = true;
+          break;
+        }
+      if (dominated) continue;
+      std::erase_if(
+          front, [&](std::size_t f) { return dominatesWithMargin(values[i], values[f], other); });
+      front.push_back(i);
+    }
+    std::sort(front.begin(), front.end());
+    return front;
+  }
+
+  // The pairs of a reduced group: r (the other member) evaluated with each class's bodies, then
+  // every pair of a class combined from r's evaluation and s's alone. Only pairs of s options
+  // that passed alone (the rest are the closest pass's).
+  void reducedPairs(GroupState& g, std::size_t s, const std::vector<std::size_t>& lr,
+                    const BodyClasses& classes) {
+    const std::size_t r = 1 - s, nb = classes.rep.size(), nl = lr.size();
+    const auto slot_r = static_cast<std::size_t>(g.members[r]);
+    struct Result {
+      bool pass = false, complete = true;
+      double u = 0;  // a lower bound of the binding's when not complete
+      std::array<double, 3> parts{};
+      std::string binding;
+    };
+    std::vector<Result> results(nb * nl);  // [class][option of r]
+    // r with class b's bodies. A failed load check (the gearhead's and the screw's read only the
+    // loads) stops it before the EMLA chain: r fails with every option of s in the class.
+    const auto run = [&](Worker& w, std::size_t j, bool stop_on_load_failure) {
+      const std::size_t b = j / nl, l = j % nl;
+      const SingleActuatorEvaluation e =
+          evaluateActuator(P_, slot_r, catalogueParts(cat_, decode(lr[l])), classes.pi[b], w.single,
+                           stop_on_load_failure);
+      Result& out = results[j];
+      out.pass = e.evaluation.pass();
+      out.complete = e.complete;
+      out.u = e.binding_utilisation_percent;
+      out.parts = {e.evaluation.summary.energy_J, e.evaluation.mass_kg, e.evaluation.price_EUR};
+      out.binding = e.binding;
+    };
+    // Chunks dealt out on demand: the evaluations stopped early make the costs uneven.
+    std::atomic<std::size_t> next{0};
+    constexpr std::size_t kChunk = 32;
+    parallelFor(workers_.size(), [&](Worker& w, std::uint64_t begin, std::uint64_t end) {
+      if (begin == end) return;
+      for (std::size_t j0 = next.fetch_add(kChunk); j0 < nb * nl; j0 = next.fetch_add(kChunk))
+        for (std::size_t j = j0; j < std::min(j0 + kChunk, nb * nl); ++j) {
+          if (w.checks) checkCancelled(o_.check);
+          if (stop_) throw Stopped{};
+          run(w, j, true);
+        }
+    });
+    // The lowest utilisation of r in each class: an evaluation stopped early holds a lower
+    // bound, so it is completed when it comes lowest; when a complete one does, it is the lowest.
+    std::vector<std::size_t> closest_l(nb);
+    for (std::size_t b = 0; b < nb; ++b)
+      while (true) {
+        std::size_t lc = 0;
+        for (std::size_t l = 1; l < nl; ++l)
+          if (results[b * nl + l].u < results[b * nl + lc].u) lc = l;
+        if (results[b * nl + lc].complete) {
+          closest_l[b] = lc;
+          break;
+        }
+        if (workers_[0].checks) checkCancelled(o_.check);
+        run(workers_[0], b * nl + lc, false);
+      }
+    // Each (class, r option) counts once, by its binding (of the checks computed).
+    Worker& w0 = workers_[0];
+    for (const Result& x : results) {
+      ++w0.evaluated;
+      if (x.pass)
+        ++w0.feasible;
+      else
+        ++w0.rejected[x.binding];
+    }
+    g.evaluated += nb * nl;
+    const std::size_t no = o_.objectives.size();
+    const auto values = [&](const std::array<double, 3>& parts) {
+      std::vector<double> v(no);
+      for (std::size_t j = 0; j < no; ++j) v[j] = additive(parts, o_.objectives[j]);
+      return v;
+    };
+    Point p;
+    p.opt.assign(2, 0);
+    p.parts.assign(2, {});
+    p.values.assign(no, 0);
+    const auto set = [&](std::size_t l, const std::array<double, 3>& lp, std::size_t t) {
+      p.opt[r] = lr[l];
+      p.opt[s] = classes.opt[t];
+      p.parts[r] = lp;
+      p.parts[s] = classes.parts[t];
+      // Sums in actuator order, as evaluate's.
+      for (std::size_t j = 0; j < no; ++j)
+        p.values[j] =
+            additive(p.parts[0], o_.objectives[j]) + additive(p.parts[1], o_.objectives[j]);
+    };
+    for (std::size_t b = 0; b < nb; ++b) {
+      const std::vector<std::size_t>& ts = classes.members[b];  // indices into all[s]
+      std::vector<std::size_t> feasible;
+      for (std::size_t l = 0; l < nl; ++l)
+        if (results[b * nl + l].pass) feasible.push_back(l);
+      g.feasible += feasible.size() * ts.size();
+      // The closest pair of the class: max(u_r, u_s) is lowest with each lowest, and of equal
+      // ones the first in the order of the choices with the first of each.
+      std::size_t tc = ts.front();
+      for (const std::size_t t : ts)
+        if (classes.u[t] < classes.u[tc]) tc = t;
+      const double v = std::max(results[b * nl + closest_l[b]].u, classes.u[tc]);
+      for (const std::size_t t : ts)  // the first at or below v
+        if (classes.u[t] <= v) {
+          tc = t;
+          break;
+        }
+      // The first r option at or below v (one stopped early is completed to know).
+      std::size_t lc = 0;
+      for (;; ++lc) {
+        Result& x = results[b * nl + lc];
+        if (x.u > v) continue;
+        if (x.complete) break;
+        if (workers_[0].checks) checkCancelled(o_.check);
+        run(workers_[0], b * nl + lc, false);
+        if (x.u <= v) break;
+      }
+      set(lc, results[b * nl + lc].parts, tc);
+      g.offerClosest(p, v);
+      if (feasible.empty()) continue;
+      // Ranked: every feasible pair (a sum each).
+      for (const std::size_t l : feasible)
+        for (const std::size_t t : ts) {
+          set(l, results[b * nl + l].parts, t);
+          insertRanked(g.ranked, p, o_.keep);
+        }
+      // Front: a pair whose r part (or s part) another of the class dominates with margin is
+      // strictly dominated by that pair, which is feasible too (same class): only the product of
+      // the two margin fronts can be on the group's front.
+      std::vector<std::vector<double>> vr, vs;
+      std::vector<double> max_r(no, 0), max_s(no, 0);
+      for (const std::size_t l : feasible) {
+        vr.push_back(values(results[b * nl + l].parts));
+        for (std::size_t j = 0; j < no; ++j) max_r[j] = std::max(max_r[j], std::abs(vr.back()[j]));
+      }
+      for (const std::size_t t : ts) {
+        vs.push_back(values(classes.parts[t]));
+        for (std::size_t j = 0; j < no; ++j) max_s[j] = std::max(max_s[j], std::abs(vs.back()[j]));
+      }
+      const std::vector<std::size_t> fr = marginFront(vr, max_s), fs = marginFront(vs, max_r);
+      for (const std::size_t i : fr)
+        for (const std::size_t t : fs) {
+          set(feasible[i], results[b * nl + feasible[i]].parts, ts[t]);
+          insertFront(g.front, p);
+        }
+    }
+  }
+
   void searchGroup(std::size_t index, const std::vector<int>& members) {
     R_.groups.push_back(groupStats(members));
     ExhaustiveResult::Group& stats = R_.groups.back();
@@ -526,6 +771,10 @@ class Search {
     const std::size_t k = members.size();
     std::vector<std::vector<std::size_t>> lists(k);
     std::vector<std::vector<Candidate>> all(k);
+    // Of a self-contained member, its options' additive objectives alone (in `options` order).
+    std::vector<std::vector<std::array<double, 3>>> alone_parts(k);
+    const int source = bodySource(members);
+    BodyClasses classes;
     for (std::size_t m = 0; m < k; ++m) {
       const auto a = static_cast<std::size_t>(members[m]);
       const std::vector<std::size_t>& options = survivors_[a];
@@ -536,9 +785,12 @@ class Search {
       // alone fails in every combination, and its utilisation alone bounds the group's.
       if (k > 1 && selfContained(members[m])) {
         const std::vector<int> alone = {members[m]};
+        alone_parts[m].resize(options.size());
         parallelFor(options.size(), [&](Worker& w, std::uint64_t begin, std::uint64_t end) {
           for (std::uint64_t j = begin; j < end; ++j) {
             const CandidateEvaluation c = evaluateOn(w, alone, {options[j]});
+            const ActuatorEvaluation& e = c.actuators.front();
+            alone_parts[m][j] = {e.summary.energy_J, e.mass_kg, e.price_EUR};
             all[m][j].bound = c.binding_utilisation_percent;
             all[m][j].first = c.feasible();
             if (c.feasible())
@@ -549,6 +801,8 @@ class Search {
         });
         g.evaluated += options.size();
       }
+      if (source == static_cast<int>(m))
+        classes = bodyClasses(members[1 - m], members[m], all[m], alone_parts[m]);
       for (const Candidate& c : all[m])
         if (c.first) lists[m].push_back(c.opt);
       for (const auto& [o, u] : screened_out_[a]) all[m].push_back({o, u, false});
@@ -558,8 +812,19 @@ class Search {
     stats.paired = 1;
     for (const auto& l : lists) stats.paired *= static_cast<double>(l.size());
     stats.joint = stats.paired <= o_.joint_limit;
+    if (source >= 0) {
+      const auto s = static_cast<std::size_t>(source);
+      stats.bodies = classes.rep.size();
+      const double reduced =
+          static_cast<double>(lists[1 - s].size()) * static_cast<double>(stats.bodies);
+      stats.reduced = reduced <= o_.joint_limit;
+      stats.joint = stats.joint || stats.reduced;
+    }
     if (o_.plan == ExhaustiveOptions::Plan::None) {
-      if (stats.joint)
+      if (stats.reduced)
+        reducedPairs(g, static_cast<std::size_t>(source),
+                     lists[1 - static_cast<std::size_t>(source)], classes);
+      else if (stats.joint)
         enumerateAll(g, lists);
       else
         fixedPoint(g, lists);

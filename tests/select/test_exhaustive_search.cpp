@@ -7,6 +7,8 @@
 
 #include <algorithm>
 #include <limits>
+#include <set>
+#include <tuple>
 
 #include "hdmm/io/catalogue_config.hpp"
 #include "hdmm/select/exhaustive_search.hpp"
@@ -120,11 +122,12 @@ std::vector<double> pick(const std::vector<double>& every,
   return v;
 }
 
-// The brute force's front: nonDominated over the feasible designs in their order.
-std::vector<const Brute*> bruteFront(const std::vector<Objective>& objectives) {
+// The front of `designs`: nonDominated over the feasible ones in their order.
+std::vector<const Brute*> frontOf(const std::vector<Brute>& designs,
+                                  const std::vector<Objective>& objectives) {
   std::vector<const Brute*> feasible;
   std::vector<std::vector<double>> values;
-  for (const Brute& b : brute())
+  for (const Brute& b : designs)
     if (b.feasible) {
       feasible.push_back(&b);
       values.push_back(pick(b.values, objectives));
@@ -132,6 +135,10 @@ std::vector<const Brute*> bruteFront(const std::vector<Objective>& objectives) {
   std::vector<const Brute*> front;
   for (const std::size_t i : nonDominated(values)) front.push_back(feasible[i]);
   return front;
+}
+
+std::vector<const Brute*> bruteFront(const std::vector<Objective>& objectives) {
+  return frontOf(brute(), objectives);
 }
 
 double relative(double a, double b) { return std::abs(a - b) / std::max(std::abs(b), 1e-300); }
@@ -255,9 +262,10 @@ TEST(ExhaustiveSearch, FrontAndRankingEqualTheBruteForce) {
   EXPECT_EQ(r.groups[0].feasible * r.groups[1].feasible,
             static_cast<std::uint64_t>(feasible.size()));
   EXPECT_EQ(r.feasible_designs, static_cast<double>(feasible.size()));
-  // The tilt, which nothing else loads, is judged alone first; only its passing options pair.
-  EXPECT_EQ(static_cast<double>(r.groups[0].evaluated),
-            static_cast<double>(r.screened[1]) + r.groups[0].paired);
+  // The tilt, which nothing else loads, is judged alone first; only its passing options pair,
+  // and the lift is evaluated once per distinct body among them.
+  EXPECT_TRUE(r.groups[0].reduced);
+  EXPECT_EQ(r.groups[0].evaluated, r.screened[1] + r.screened[0] * r.groups[0].bodies);
 }
 
 TEST(ExhaustiveSearch, CountsAddUp) {
@@ -288,7 +296,14 @@ TEST(ExhaustiveSearch, CountsAddUp) {
                      .actuators[1]
                      .pass();
   EXPECT_EQ(r.passed_alone, tilt_pass);
-  EXPECT_EQ(r.evaluated, kept[1].size() + kept[0].size() * tilt_pass + kept[2].size());
+  // The lift once per distinct tilt body: at most one per passing tilt option.
+  EXPECT_LE(r.groups[0].bodies, tilt_pass);
+  EXPECT_EQ(r.evaluated, kept[1].size() + kept[0].size() * r.groups[0].bodies + kept[2].size());
+  // Without the reduction, once per pair.
+  ExhaustiveOptions joint;
+  joint.reduce_by_bodies = false;
+  EXPECT_EQ(exhaustiveSearch(problem(), small(), joint).evaluated,
+            kept[1].size() + kept[0].size() * tilt_pass + kept[2].size());
   // The plan: the same screening and groups, nothing evaluated.
   ExhaustiveOptions o;
   o.plan = ExhaustiveOptions::Plan::Screen;
@@ -348,6 +363,82 @@ TEST(ExhaustiveSearch, FixedPointReachesTheBruteForceFront) {
   ASSERT_NE(best, nullptr);
   ASSERT_FALSE(e.ranked.empty());
   EXPECT_LT(relative(e.ranked[0].objectives[0], best->values[0]), 1e-12);
+}
+
+// The EMLAs sized for the duty's strokes, on a catalogue where tilt options share their bodies
+// (a gearhead of another ratio and a screw of another lead, sizes and masses the same): the lift
+// and tilt pairs reduced by the tilt's distinct bodies give the brute force's front, ranking and
+// feasible count, and the joint enumeration's closest.
+TEST(ExhaustiveSearch, ReductionByBodiesEqualsTheBruteForceAtDutyStrokes) {
+  Catalogue cat = small();
+  cat.gearheads.push_back(cat.gearheads[0]);
+  cat.gearheads.back().gear.ratio *= 1.1;
+  cat.gearheads.back().id += "-r";
+  cat.screws.push_back(cat.screws[0]);
+  cat.screws.back().lead_m *= 1.2;
+  cat.screws.back().id += "-l";
+  // The lift and the tilt only (the first two slots): the telescope, a group of its own, would
+  // multiply the brute force by its 45 options.
+  SelectionProblem p = problem();
+  sizeForDutyStrokes(p);
+  p.slots.resize(2);
+  const auto kept = screenedOptions(p, cat);
+  const std::vector<Brute> designs = bruteForce(p, cat, kept);
+  const auto expected = frontOf(designs, kThree);
+  ASSERT_GT(expected.size(), 1u);
+
+  ExhaustiveOptions o;
+  o.objectives = kThree;
+  o.keep = 6;
+  const ExhaustiveResult r = exhaustiveSearch(p, cat, o);
+  ASSERT_EQ(r.groups.size(), 1u);
+  const ExhaustiveResult::Group& g = r.groups[0];
+  EXPECT_TRUE(g.reduced && g.joint);
+  // The tilt's distinct bodies: at most its distinct (motor, gearhead mass and length, screw
+  // diameter, mass per metre and nut), fewer than its options that pass alone.
+  std::set<std::tuple<std::size_t, double, double, double, double, double, double>> sizes;
+  std::uint64_t tilt_pass = 0;
+  for (const std::size_t i : kept[1]) {
+    const PartChoice c = decodeOption(cat, i);
+    if (!evaluateCandidate(p, cat, {decodeOption(cat, kept[0][0]), c}).actuators[1].pass())
+      continue;
+    ++tilt_pass;
+    const GearheadEntry& gh = cat.gearheads[c.gearhead];
+    const ScrewEntry& sc = cat.screws[c.screw];
+    sizes.insert({c.motor, gh.mass_kg, gh.length_m, sc.nominal_diameter_m, sc.mass_per_metre_kg_m,
+                  sc.nut_mass_kg, sc.nut_length_m});
+  }
+  EXPECT_EQ(r.passed_alone, tilt_pass);
+  EXPECT_LE(g.bodies, sizes.size());
+  EXPECT_LT(g.bodies, tilt_pass);
+  // The tilt alone, then the lift once per tilt body.
+  EXPECT_EQ(r.evaluated, kept[1].size() + kept[0].size() * g.bodies);
+
+  expectSameFront(r.front, expected, kThree);
+  std::vector<const Brute*> feasible;
+  for (const Brute& b : designs)
+    if (b.feasible) feasible.push_back(&b);
+  EXPECT_EQ(r.feasible_designs, static_cast<double>(feasible.size()));
+  std::stable_sort(feasible.begin(), feasible.end(), [](const Brute* a, const Brute* b) {
+    return pick(a->values, kThree) < pick(b->values, kThree);
+  });
+  ASSERT_EQ(r.ranked.size(), 6u);
+  for (std::size_t i = 0; i < 6; ++i) {
+    EXPECT_TRUE(sameChoice(r.ranked[i].choice, feasible[i]->choice)) << i;
+    EXPECT_LT(relative(r.ranked[i].objectives[0], feasible[i]->values[0]), 1e-12);
+  }
+  // The joint enumeration: the same closest, on two threads too.
+  o.reduce_by_bodies = false;
+  const ExhaustiveResult joint = exhaustiveSearch(p, cat, o);
+  EXPECT_FALSE(joint.groups[0].reduced);
+  o.reduce_by_bodies = true;
+  o.threads = 2;
+  const ExhaustiveResult two = exhaustiveSearch(p, cat, o);
+  for (const ExhaustiveResult* x : {&r, &two}) {
+    EXPECT_TRUE(sameChoice(x->closest.choice, joint.closest.choice));
+    EXPECT_EQ(x->feasible_designs, joint.feasible_designs);
+  }
+  expectSameFront(two.front, expected, kThree);
 }
 
 // The peak DC power couples every actuator: the machine is one group, and the front still

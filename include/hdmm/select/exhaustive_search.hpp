@@ -53,6 +53,9 @@ struct ExhaustiveOptions {
   // beyond, the closest is the best found (ExhaustiveResult::closest_exact false).
   std::uint64_t closest_limit = 20000;
   bool screen = true;  // step 1; false evaluates every option
+  // Step 3's reduction by bodies (a two-member group with a self-contained member): false
+  // enumerates the pairs jointly instead (for comparison).
+  bool reduce_by_bodies = true;
   // What a search would cost, before running it. Screen: steps 1 and 2 only, the screening
   // counts and the groups with their options, no evaluation. Alone: also the members that
   // nothing else loads judged alone (Group::paired then counts the combinations to evaluate).
@@ -95,10 +98,14 @@ struct ExhaustiveResult {
     // The product paired: a member that no other actuator loads is judged alone first, and only
     // its options that pass alone are paired with the others'.
     double paired = 0;
-    bool joint = true;           // enumerated jointly (paired <= joint_limit); false: a fixed point
-    std::size_t iterations = 0;  // of the fixed point
-    bool converged = true;       // the fixed point's contexts stopped changing
-    bool closest_exact = true;   // the closest pass ended within closest_limit
+    bool joint = true;  // enumerated jointly (paired <= joint_limit); false: a fixed point
+    // Reduced by bodies (step 3): the dependent member evaluated once per distinct body of the
+    // self-contained one (`bodies` of them) instead of once per pair.
+    bool reduced = false;
+    std::size_t bodies = 0;
+    std::size_t iterations = 0;   // of the fixed point
+    bool converged = true;        // the fixed point's contexts stopped changing
+    bool closest_exact = true;    // the closest pass ended within closest_limit
     std::uint64_t evaluated = 0;  // of its combinations and of its members alone
     std::uint64_t feasible = 0;
     std::size_t front = 0;  // the group's combinations not strictly dominated within it

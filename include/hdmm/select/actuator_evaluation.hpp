@@ -1,0 +1,51 @@
+#pragma once
+// One actuator of a machine design evaluated on its own: the same steps as evaluateCandidate for
+// that actuator (its bodies from its parts, its loads from the regressor with every body's
+// inertial parameters, the EMLA chain, the sizing and the part checks), without the others'
+// chains. An actuator's evaluation in evaluateCandidate depends on the other actuators only
+// through their bodies' inertial parameters in its loads, so given those parameters this is
+// that evaluation, to the bit (tests/select/test_actuator_evaluation.cpp checks it).
+// Not the peak DC power, which sums over every actuator.
+#include <string>
+#include <vector>
+
+#include "hdmm/select/candidate.hpp"
+
+namespace hdmm::selection {
+
+// A thread's buffers: a copy of the problem's loads whose one actuator's series are rewritten.
+struct ActuatorWorkspace {
+  std::uint64_t problem = 0;  // SelectionProblem::id of `loads`
+  study::AffineLoads loads;
+  std::vector<InertialParameters> pi;
+  Eigen::VectorXd p;
+  std::vector<double> force_N;
+};
+
+struct SingleActuatorEvaluation {
+  ActuatorEvaluation evaluation;
+  // The highest utilisation of its checks, named as evaluateCandidate names the binding.
+  std::string binding;
+  double binding_utilisation_percent = 0;
+  // False: a load check failed and the EMLA chain was not run (`stop_on_load_failure`); the
+  // summary and sizing are then empty, the evaluation fails, and the binding is of the checks
+  // that were computed: a lower bound of the full evaluation's.
+  bool complete = true;
+};
+
+// Slot `slot` of `problem` with `parts`; `pi[i]` the inertial parameters of regressor body i
+// (those of the slot's own barrel and rod are replaced by its parts'). The fit and the checks
+// that read only the loads (the gearhead's and the screw's) come first; with
+// `stop_on_load_failure`, one of them failing ends the evaluation there (it cannot pass).
+SingleActuatorEvaluation evaluateActuator(const SelectionProblem& problem, std::size_t slot,
+                                          const EmlaParts& parts,
+                                          const std::vector<InertialParameters>& pi,
+                                          ActuatorWorkspace& workspace,
+                                          bool stop_on_load_failure = false);
+
+// The inertial parameters of slot `slot`'s barrel and rod with `parts` written into pi (sized to
+// the regressor's bodies); nothing for a direct actuator.
+void setSlotParameters(const SelectionProblem& problem, std::size_t slot, const EmlaParts& parts,
+                       std::vector<InertialParameters>& pi);
+
+}  // namespace hdmm::selection

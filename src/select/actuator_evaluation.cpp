@@ -1,0 +1,119 @@
+#include "hdmm/select/actuator_evaluation.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <string_view>
+
+#include "hdmm/emla/drivetrain.hpp"
+#include "hdmm/study/sample_lanes.hpp"
+
+namespace hdmm::selection {
+
+void setSlotParameters(const SelectionProblem& P, std::size_t slot, const EmlaParts& parts,
+                       std::vector<InertialParameters>& pi) {
+  const ActuatorSlot& s = P.slots.at(slot);
+  if (s.barrel_body < 0) return;
+  const EmlaBodies b = slotBodies(s, partsGeometry(parts));
+  pi.at(static_cast<std::size_t>(s.barrel_body)) = toParameters(b.barrel);
+  pi.at(static_cast<std::size_t>(s.rod_body)) = toParameters(b.rod);
+}
+
+SingleActuatorEvaluation evaluateActuator(const SelectionProblem& P, std::size_t i,
+                                          const EmlaParts& parts,
+                                          const std::vector<InertialParameters>& pi,
+                                          ActuatorWorkspace& w, bool stop_on_load_failure) {
+  if (i >= P.slots.size()) throw std::invalid_argument("evaluateActuator: no such slot");
+  if (!parts.motor || !parts.gearhead || !parts.screw)
+    throw std::invalid_argument("evaluateActuator: a motor, gearhead and screw expected");
+  if (pi.size() != P.regressor.bodies.size())
+    throw std::invalid_argument("evaluateActuator: one parameter vector per regressor body");
+  if (w.problem != P.id) {
+    w.loads = P.regressor.base;
+    w.problem = P.id;
+  }
+  const ActuatorSlot& slot = P.slots[i];
+  SingleActuatorEvaluation out;
+  ActuatorEvaluation& e = out.evaluation;
+  // As evaluateCandidate, step for step, so that the numbers are its own.
+  e.parts = parts;
+  e.bodies = slotBodies(slot, partsGeometry(e.parts));
+  e.fits = e.bodies.rod_tube_length_m >= e.bodies.travel_m;
+  e.linear = slot.barrel_body >= 0;
+  if (e.linear)
+    e.fit_utilisation_percent =
+        100 * e.bodies.min_pin_length_m / (slot.pin_length_at_zero_m + slot.stroke_origin_m);
+  w.pi = pi;
+  if (e.linear) {
+    w.pi[static_cast<std::size_t>(slot.barrel_body)] = toParameters(e.bodies.barrel);
+    w.pi[static_cast<std::size_t>(slot.rod_body)] = toParameters(e.bodies.rod);
+  }
+  e.emla = assembleEmla(slot.base, e.parts, e.bodies, slot.body, P.assembly);
+  e.mass_kg = emlaMass_kg(e.parts, e.bodies);
+  e.price_EUR = emlaPrice_EUR(e.parts, e.bodies);
+
+  // loadsWithBodies for this actuator alone: f0 = base + Y p over its columns, and its rates.
+  const auto a = static_cast<std::size_t>(slot.actuator);
+  const BodyRegressor& R = P.regressor;
+  study::AffineLoads& loads = w.loads;
+  const BodyRegressor::Columns& c = R.columns[a];
+  if (!c.source.empty()) {
+    w.p.resize(static_cast<Eigen::Index>(c.source.size()));
+    for (std::size_t col = 0; col < c.source.size(); ++col)
+      w.p(static_cast<Eigen::Index>(col)) =
+          w.pi[static_cast<std::size_t>(c.source[col].first)](c.source[col].second);
+    const std::vector<double>& base = R.base.f0_N[a];
+    std::vector<double>& f0 = loads.f0_N[a];
+    f0.resize(base.size());
+    Eigen::Map<Eigen::VectorXd> f(f0.data(), static_cast<Eigen::Index>(f0.size()));
+    f = Eigen::Map<const Eigen::VectorXd>(base.data(), static_cast<Eigen::Index>(base.size()));
+    f.noalias() += c.Y * w.p;
+  }
+
+  // The part checks read the force, speed and stroke only.
+  const double m = P.payload_kg, dt = loads.dt_s;
+  const std::size_t n = loads.samples();
+  w.force_N.resize(n);
+  for (std::size_t k = 0; k < n; ++k) w.force_N[k] = loads.f0_N[a][k] + m * loads.f1_N_kg[a][k];
+  const ScrewDuty duty{w.force_N, loads.speed_m_s[a], P.stroke_m[a], dt, 0};
+  ScrewMounting mounting = slot.mounting;
+  mounting.unsupported_length_at_zero_stroke_m =
+      e.parts.screw->nut_length_m - slot.stroke_origin_m * mounting.unsupported_length_per_stroke;
+  const ScrewLimits screw = screwLimits(*e.parts.screw);
+  e.screw = checkScrew(screw, mounting, duty, P.required_life_h);
+  e.gearhead = checkGearhead(gearheadLimits(*e.parts.gearhead), screw, duty);
+  out.complete = !(stop_on_load_failure && !(e.fits && e.gearhead.pass() && e.screw.pass()));
+  if (out.complete) {
+    if (!c.source.empty()) {
+      emla::sampledRate(loads.f0_N[a], loads.dt_s, loads.f0_rate_N_s[a]);
+      emla::sampledRate(loads.f0_rate_N_s[a], loads.dt_s, loads.f0_rate2_N_s2[a]);
+    }
+    const study::SampleLanesRun run =
+        study::runInSampleLanes(e.emla, loads, a, m, P.emla_options, P.metric_options, nullptr);
+    e.summary = run.summary;
+    e.sizing = study::sizeActuator(e.emla, loads, a, m, study::asScalars(e.summary), P.emla_options,
+                                   0, &run.peaks, false);
+  }
+
+  // The binding as evaluateCandidate's: the first check of the highest utilisation, a
+  // non-finite one counted as infinite.
+  for (const CheckValue& check : checksOf(e)) {
+    // Without the chain, the sizing's four are not computed.
+    if (!out.complete &&
+        std::any_of(std::begin(study::kLimits), std::end(study::kLimits), [&check](study::Limit l) {
+          return std::string_view(check.name) == study::limitName(l);
+        }))
+      continue;
+    const double u = std::isfinite(check.utilisation_percent)
+                         ? check.utilisation_percent
+                         : std::numeric_limits<double>::infinity();
+    if (out.binding.empty() || u > out.binding_utilisation_percent) {
+      out.binding = e.emla.name + ": " + check.name;
+      out.binding_utilisation_percent = u;
+    }
+  }
+  return out;
+}
+
+}  // namespace hdmm::selection
