@@ -20,6 +20,109 @@ void setSlotParameters(const SelectionProblem& P, std::size_t slot, const EmlaPa
   pi.at(static_cast<std::size_t>(s.rod_body)) = toParameters(b.rod);
 }
 
+namespace {
+
+bool ownBody(const ActuatorSlot& slot, int body) {
+  return body == slot.barrel_body || body == slot.rod_body;
+}
+
+ScrewMounting slotMounting(const ActuatorSlot& slot, const ScrewEntry& screw) {
+  ScrewMounting m = slot.mounting;
+  // The nut's length at the origin, growing with the stroke from there (as evaluateCandidate).
+  m.unsupported_length_at_zero_stroke_m =
+      screw.nut_length_m - slot.stroke_origin_m * m.unsupported_length_per_stroke;
+  return m;
+}
+
+}  // namespace
+
+OtherBodiesRange otherBodiesRange(const SelectionProblem& P, std::size_t i,
+                                  const std::vector<std::vector<InertialParameters>>& sets) {
+  const ActuatorSlot& slot = P.slots.at(i);
+  const BodyRegressor::Columns& c = P.regressor.columns[static_cast<std::size_t>(slot.actuator)];
+  const auto n = static_cast<std::size_t>(c.Y.rows());
+  OtherBodiesRange r;
+  r.lo_N.assign(n, sets.empty() ? 0.0 : std::numeric_limits<double>::infinity());
+  r.hi_N.assign(n, sets.empty() ? 0.0 : -std::numeric_limits<double>::infinity());
+  r.magnitude_N.assign(n, 0.0);
+  std::vector<double> sum(n), magnitude(n);
+  for (const std::vector<InertialParameters>& pi : sets) {
+    std::fill(sum.begin(), sum.end(), 0.0);
+    std::fill(magnitude.begin(), magnitude.end(), 0.0);
+    for (std::size_t col = 0; col < c.source.size(); ++col) {
+      const auto [body, param] = c.source[col];
+      if (ownBody(slot, body)) continue;
+      const double p = pi.at(static_cast<std::size_t>(body))(param);
+      for (std::size_t k = 0; k < n; ++k) {
+        const double t = c.Y(static_cast<Eigen::Index>(k), static_cast<Eigen::Index>(col)) * p;
+        sum[k] += t;
+        magnitude[k] += std::abs(t);
+      }
+    }
+    for (std::size_t k = 0; k < n; ++k) {
+      r.lo_N[k] = std::min(r.lo_N[k], sum[k]);
+      r.hi_N[k] = std::max(r.hi_N[k], sum[k]);
+      r.magnitude_N[k] = std::max(r.magnitude_N[k], magnitude[k]);
+    }
+  }
+  return r;
+}
+
+LoadCheckBound loadCheckBound(const SelectionProblem& P, std::size_t i, const EmlaParts& parts,
+                              const OtherBodiesRange& range, ActuatorWorkspace& w) {
+  const ActuatorSlot& slot = P.slots.at(i);
+  const auto a = static_cast<std::size_t>(slot.actuator);
+  const BodyRegressor& R = P.regressor;
+  const BodyRegressor::Columns& c = R.columns[a];
+  const study::AffineLoads& base = R.base;
+  const std::size_t n = base.samples();
+  const double m = P.payload_kg;
+  std::vector<InertialParameters> own(R.bodies.size(), InertialParameters::Zero());
+  setSlotParameters(P, i, parts, own);
+  // The terms that do not change between the machines, and their magnitudes.
+  std::vector<double>& f = w.force_N;
+  std::vector<double> magnitude(n);
+  f.resize(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    f[k] = base.f0_N[a][k] + m * base.f1_N_kg[a][k];
+    magnitude[k] = std::abs(base.f0_N[a][k]) + std::abs(m * base.f1_N_kg[a][k]);
+  }
+  for (std::size_t col = 0; col < c.source.size(); ++col) {
+    const auto [body, param] = c.source[col];
+    if (!ownBody(slot, body)) continue;
+    const double p = own[static_cast<std::size_t>(body)](param);
+    for (std::size_t k = 0; k < n; ++k) {
+      const double t = c.Y(static_cast<Eigen::Index>(k), static_cast<Eigen::Index>(col)) * p;
+      f[k] += t;
+      magnitude[k] += std::abs(t);
+    }
+  }
+  if (!c.source.empty())
+    for (std::size_t k = 0; k < n; ++k) {
+      const double lo = f[k] + range.lo_N[k], hi = f[k] + range.hi_N[k];
+      const double margin = 1e-10 * (magnitude[k] + range.magnitude_N[k]);
+      f[k] = lo > 0 ? std::max(0.0, lo - margin) : hi < 0 ? std::min(0.0, hi + margin) : 0.0;
+    }
+  const ScrewDuty duty{f, base.speed_m_s[a], P.stroke_m[a], base.dt_s, 0};
+  LoadCheckBound out;
+  const ScrewLimits screw = screwLimits(*parts.screw);
+  out.screw = checkScrew(screw, slotMounting(slot, *parts.screw), duty, P.required_life_h);
+  out.gearhead = checkGearhead(gearheadLimits(*parts.gearhead), screw, duty);
+  out.pass = out.screw.pass() && out.gearhead.pass();
+  const std::string& name = slot.base.name;
+  const auto consider = [&](const PartCheck& p) {
+    const double u = std::isfinite(p.utilisation_percent) ? p.utilisation_percent
+                                                          : std::numeric_limits<double>::infinity();
+    if (out.binding.empty() || u > out.binding_utilisation_percent) {
+      out.binding = name + ": " + partLimitName(p.limit);
+      out.binding_utilisation_percent = u;
+    }
+  };
+  for (const PartCheck& p : out.gearhead.checks) consider(p);
+  for (const PartCheck& p : out.screw.checks) consider(p);
+  return out;
+}
+
 SingleActuatorEvaluation evaluateActuator(const SelectionProblem& P, std::size_t i,
                                           const EmlaParts& parts,
                                           const std::vector<InertialParameters>& pi,
@@ -77,11 +180,8 @@ SingleActuatorEvaluation evaluateActuator(const SelectionProblem& P, std::size_t
   w.force_N.resize(n);
   for (std::size_t k = 0; k < n; ++k) w.force_N[k] = loads.f0_N[a][k] + m * loads.f1_N_kg[a][k];
   const ScrewDuty duty{w.force_N, loads.speed_m_s[a], P.stroke_m[a], dt, 0};
-  ScrewMounting mounting = slot.mounting;
-  mounting.unsupported_length_at_zero_stroke_m =
-      e.parts.screw->nut_length_m - slot.stroke_origin_m * mounting.unsupported_length_per_stroke;
   const ScrewLimits screw = screwLimits(*e.parts.screw);
-  e.screw = checkScrew(screw, mounting, duty, P.required_life_h);
+  e.screw = checkScrew(screw, slotMounting(slot, *e.parts.screw), duty, P.required_life_h);
   e.gearhead = checkGearhead(gearheadLimits(*e.parts.gearhead), screw, duty);
   out.complete = !(stop_on_load_failure && !(e.fits && e.gearhead.pass() && e.screw.pass()));
   if (out.complete) {

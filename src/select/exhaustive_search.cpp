@@ -648,17 +648,38 @@ class Search {
       out.parts = {e.evaluation.summary.energy_J, e.evaluation.mass_kg, e.evaluation.price_EUR};
       out.binding = e.binding;
     };
-    // Chunks dealt out on demand: the evaluations stopped early make the costs uneven.
-    std::atomic<std::size_t> next{0};
-    constexpr std::size_t kChunk = 32;
-    parallelFor(workers_.size(), [&](Worker& w, std::uint64_t begin, std::uint64_t end) {
-      if (begin == end) return;
-      for (std::size_t j0 = next.fetch_add(kChunk); j0 < nb * nl; j0 = next.fetch_add(kChunk))
-        for (std::size_t j = j0; j < std::min(j0 + kChunk, nb * nl); ++j) {
-          if (w.checks) checkCancelled(o_.check);
-          if (stop_) throw Stopped{};
-          run(w, j, true);
-        }
+    // f(worker, j) for j in [0, n), in chunks dealt out on demand (the costs are uneven).
+    const auto dealt = [&](std::size_t n, const auto& f) {
+      std::atomic<std::size_t> next{0};
+      constexpr std::size_t kChunk = 16;
+      parallelFor(workers_.size(), [&](Worker& w, std::uint64_t begin, std::uint64_t end) {
+        if (begin == end) return;
+        for (std::size_t j0 = next.fetch_add(kChunk); j0 < n; j0 = next.fetch_add(kChunk))
+          for (std::size_t j = j0; j < std::min(j0 + kChunk, n); ++j) {
+            if (w.checks) checkCancelled(o_.check);
+            if (stop_) throw Stopped{};
+            f(w, j);
+          }
+      });
+    };
+    // An option of r whose load checks fail on the bound of the classes' range fails with every
+    // class (loadCheckBound): its evaluations hold the bound's binding, stopped early.
+    const OtherBodiesRange range = otherBodiesRange(P_, slot_r, classes.pi);
+    std::vector<char> decided(nl, 0);
+    dealt(nl, [&](Worker& w, std::size_t l) {
+      const LoadCheckBound bound =
+          loadCheckBound(P_, slot_r, catalogueParts(cat_, decode(lr[l])), range, w.single);
+      if (bound.pass) return;
+      decided[l] = 1;
+      for (std::size_t b = 0; b < nb; ++b) {
+        Result& x = results[b * nl + l];
+        x.pass = x.complete = false;
+        x.u = bound.binding_utilisation_percent;
+        x.binding = bound.binding;
+      }
+    });
+    dealt(nb * nl, [&](Worker& w, std::size_t j) {
+      if (!decided[j % nl]) run(w, j, true);
     });
     // The lowest utilisation of r in each class: an evaluation stopped early holds a lower
     // bound, so it is completed when it comes lowest; when a complete one does, it is the lowest.

@@ -102,6 +102,88 @@ TEST(ActuatorEvaluation, TheLiftSeesOnlyTheTiltsBodies) {
   EXPECT_NE(other.actuators[0].summary.rms_force_N, full[0].actuators[0].summary.rms_force_N);
 }
 
+// Stopped at a failed load check (a 1e9 h screw life no screw reaches): the screw's checks are
+// the full evaluation's, it fails, and its binding is a lower bound of the full one's; where
+// every load check passes, nothing stops and the evaluation is the full one.
+TEST(ActuatorEvaluation, StopsAtAFailedLoadCheck) {
+  const Catalogue& cat = test::smallCatalogue();
+  const std::vector<EmlaParts> parts = partsOf(cat, {{0, 0, 0}, {1, 0, 0}, {2, 1, 1}});
+  std::vector<InertialParameters> pi(problem().regressor.bodies.size(), InertialParameters::Zero());
+  for (std::size_t a = 0; a < parts.size(); ++a) setSlotParameters(problem(), a, parts[a], pi);
+  ActuatorWorkspace w;
+  SelectionProblem endless = problem();
+  endless.required_life_h = 1e9;
+  const CandidateEvaluation full = evaluateCandidate(endless, parts);
+  const SingleActuatorEvaluation stopped = evaluateActuator(endless, 0, parts[0], pi, w, true);
+  EXPECT_FALSE(stopped.complete);
+  EXPECT_FALSE(stopped.evaluation.pass());
+  EXPECT_FALSE(full.actuators[0].screw.pass());
+  for (std::size_t i = 0; i < stopped.evaluation.screw.checks.size(); ++i)
+    EXPECT_EQ(stopped.evaluation.screw.checks[i].utilisation_percent,
+              full.actuators[0].screw.checks[i].utilisation_percent);
+  EXPECT_LE(stopped.binding_utilisation_percent, full.binding_utilisation_percent);
+  EXPECT_NE(stopped.binding.find("screw L10 life"), std::string::npos);
+
+  const CandidateEvaluation ok = evaluateCandidate(problem(), parts);
+  ASSERT_TRUE(ok.actuators[0].gearhead.pass() && ok.actuators[0].screw.pass());
+  const SingleActuatorEvaluation on = evaluateActuator(problem(), 0, parts[0], pi, w, true);
+  EXPECT_TRUE(on.complete);
+  expectSame(on.evaluation, ok.actuators[0]);
+}
+
+// The bound of the lift's load checks over the bodies of every tilt option of the small
+// catalogue: each check's utilisation on the bound is at most its value in the full evaluation
+// with each tilt option, so an option it fails fails with every tilt (the bound prunes only what
+// brute force rejects); with one tilt option alone, the bound is that evaluation's to 1e-8 (the
+// margin of 1e-10 on the force).
+TEST(ActuatorEvaluation, LoadCheckBoundIsBelowEveryMachine) {
+  const Catalogue& cat = test::smallCatalogue();
+  const std::size_t G = cat.gearheads.size(), S = cat.screws.size();
+  const std::size_t options = cat.motors.size() * G * S;
+  const auto choice = [&](std::size_t i) { return PartChoice{i / (G * S), (i / S) % G, i % S}; };
+  SelectionProblem p = problem();
+  p.required_life_h = 3000;  // where some lift options fail their screw or gearhead
+  std::vector<std::vector<InertialParameters>> sets;
+  for (std::size_t t = 0; t < options; ++t) {
+    std::vector<InertialParameters> pi(p.regressor.bodies.size(), InertialParameters::Zero());
+    setSlotParameters(p, 1, partsOf(cat, {choice(t)})[0], pi);
+    sets.push_back(pi);
+  }
+  const OtherBodiesRange range = otherBodiesRange(p, 0, sets);
+  ActuatorWorkspace w;
+  std::size_t pruned = 0;
+  for (std::size_t l = 0; l < options; ++l) {
+    const EmlaParts lift = partsOf(cat, {choice(l)})[0];
+    const LoadCheckBound bound = loadCheckBound(p, 0, lift, range, w);
+    pruned += !bound.pass;
+    for (std::size_t t = 0; t < options; ++t) {
+      const ActuatorEvaluation e =
+          evaluateCandidate(p, cat, {choice(l), choice(t), choice(0)}).actuators[0];
+      SCOPED_TRACE(std::to_string(l) + " with " + std::to_string(t));
+      for (std::size_t c = 0; c < 3; ++c)
+        EXPECT_LE(bound.gearhead.checks[c].utilisation_percent,
+                  e.gearhead.checks[c].utilisation_percent);
+      for (std::size_t c = 0; c < 5; ++c)
+        EXPECT_LE(bound.screw.checks[c].utilisation_percent, e.screw.checks[c].utilisation_percent);
+      if (!bound.pass) {
+        EXPECT_FALSE(e.gearhead.pass() && e.screw.pass());
+      }
+    }
+    // One machine: the range is a point.
+    const LoadCheckBound one = loadCheckBound(p, 0, lift, otherBodiesRange(p, 0, {sets[5]}), w);
+    const ActuatorEvaluation e =
+        evaluateCandidate(p, cat, {choice(l), choice(5), choice(0)}).actuators[0];
+    for (std::size_t c = 0; c < 5; ++c)
+      EXPECT_NEAR(one.screw.checks[c].utilisation_percent, e.screw.checks[c].utilisation_percent,
+                  1e-8 * e.screw.checks[c].utilisation_percent);
+    EXPECT_NEAR(one.gearhead.checks[1].utilisation_percent,
+                e.gearhead.checks[1].utilisation_percent,
+                1e-8 * e.gearhead.checks[1].utilisation_percent);
+  }
+  EXPECT_GT(pruned, 0u);
+  EXPECT_LT(pruned, options);
+}
+
 TEST(ActuatorEvaluation, RejectsBadArguments) {
   const Catalogue& cat = test::smallCatalogue();
   const std::vector<EmlaParts> parts = partsOf(cat, {{0, 0, 0}});

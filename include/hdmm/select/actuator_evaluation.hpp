@@ -43,6 +43,34 @@ SingleActuatorEvaluation evaluateActuator(const SelectionProblem& problem, std::
                                           ActuatorWorkspace& workspace,
                                           bool stop_on_load_failure = false);
 
+// A bound of one actuator's load checks over several machines at once (docs/method.md §8.6).
+// Its force is F_k = f0_k + Y_k p + m f1_k, where the entries of p from the other actuators'
+// bodies differ between the machines: per sample, their term spans [lo_k, hi_k] over the given
+// parameter sets. The force nearest zero in that range, with its sign (zero when the range holds
+// zero), and moved towards zero by 1e-10 of the sum of the terms' magnitudes (far beyond the
+// rounding of any order of summation), is at most every machine's |F_k| at the same sign. The
+// gearhead's and the screw's checks are monotone in |F_k| at a fixed sign (peak and cubic means
+// of |F| or |T|, the torque's branch set by the sign of F v, compression by the sign of F), so a
+// check that fails on this force fails in every one of the machines, and its utilisation is a
+// lower bound of theirs.
+struct OtherBodiesRange {
+  std::vector<double> lo_N, hi_N, magnitude_N;  // per sample
+};
+// The range over `sets` (each sized to the regressor's bodies; the slot's own entries unused).
+OtherBodiesRange otherBodiesRange(const SelectionProblem& problem, std::size_t slot,
+                                  const std::vector<std::vector<InertialParameters>>& sets);
+
+struct LoadCheckBound {
+  GearheadCheck gearhead;
+  ScrewCheck screw;
+  bool pass = true;     // false: fails in every machine of the range
+  std::string binding;  // the highest of these checks, named as evaluateActuator's
+  double binding_utilisation_percent = 0;
+};
+LoadCheckBound loadCheckBound(const SelectionProblem& problem, std::size_t slot,
+                              const EmlaParts& parts, const OtherBodiesRange& range,
+                              ActuatorWorkspace& workspace);
+
 // The inertial parameters of slot `slot`'s barrel and rod with `parts` written into pi (sized to
 // the regressor's bodies); nothing for a direct actuator.
 void setSlotParameters(const SelectionProblem& problem, std::size_t slot, const EmlaParts& parts,

@@ -17,7 +17,11 @@
 //      connected components of that relation; an actuator's evaluation depends only on the
 //      options of its group, so groups are searched apart.
 //   3. Within a group: a member that no other actuator loads (the tilt) is evaluated alone
-//      first, and only its options that pass are paired. Then the joint enumeration of the
+//      first, and only its options that pass are paired. In a group of two (lift and tilt) the
+//      other member sees the self-contained one only through its bodies' inertial parameters,
+//      which many options share (the body model does not read the ratio or the lead): it is
+//      evaluated once per distinct body (evaluateActuator), its load checks before its chain,
+//      and the pairs combined from the two parts. Otherwise the joint enumeration of the
 //      product of the options when it is at most `joint_limit`; otherwise a fixed-point
 //      iteration (not proven exact; see ExhaustiveResult::Group::converged and the test against
 //      the joint enumeration).
@@ -116,10 +120,12 @@ struct ExhaustiveResult {
   std::vector<std::uint64_t> screened;          // per actuator: the options left by screening
   double designs = 0;                           // the product of the options: the whole space
   std::map<std::string, std::uint64_t> pruned;  // options screened out, by the failing check
-  // Evaluations of a group's combination (its actuators only) or of a self-contained member
-  // alone, and those that failed, by their binding check ("lift: screw L10 life"):
-  // evaluated = feasible + passed_alone + the sum of rejected. A fixed point may evaluate a
-  // combination more than once; each evaluation counts.
+  // Evaluations of a group's combination (its actuators only), of a self-contained member
+  // alone, or, in a reduced group, of the other member with one body of the self-contained
+  // one; and those that failed, by their binding check ("lift: screw L10 life"; of the checks
+  // computed for one stopped at a failed load check): evaluated = feasible + passed_alone + the
+  // sum of rejected. A fixed point may evaluate a combination more than once; each evaluation
+  // counts.
   std::uint64_t evaluated = 0, feasible = 0, passed_alone = 0;
   // Feasible machine designs: the product of the groups' feasible combinations (a machine is
   // feasible when each group's part is); of those evaluated where a group is a fixed point.
