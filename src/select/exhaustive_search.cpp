@@ -626,6 +626,7 @@ class Search {
   void reducedPairs(GroupState& g, std::size_t s, const std::vector<std::size_t>& lr,
                     const BodyClasses& classes) {
     const std::size_t r = 1 - s, nb = classes.rep.size(), nl = lr.size();
+    if (nb == 0 || nl == 0) return;  // nothing paired: the closest pass's
     const auto slot_r = static_cast<std::size_t>(g.members[r]);
     struct Result {
       bool pass = false, complete = true;
