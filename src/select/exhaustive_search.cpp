@@ -587,14 +587,14 @@ class Search {
   // f is dominated with margin by q: q no worse in every objective and better in one by more
   // than the rounding of adding any other part of at most `other` (in magnitude) to both, so that
   // every sum with f is strictly dominated by the same sum with q: with x < y exact and
-  // y - x > ulp(max(|x|, |y|)), fl(x) < fl(y); rounding is monotone, so x <= y gives
-  // fl(x) <= fl(y).
+  // y - x > ulp(max(|x|, |y|)) (at most 2^-52 (max(|f|, |q|) + other)), fl(x) < fl(y); rounding
+  // is monotone, so x <= y gives fl(x) <= fl(y). (An energy may be negative: hence |q|.)
   static bool dominatesWithMargin(const std::vector<double>& q, const std::vector<double>& f,
                                   const std::vector<double>& other) {
     bool better = false;
     for (std::size_t j = 0; j < q.size(); ++j) {
       if (q[j] > f[j]) return false;
-      const double margin = (std::abs(f[j]) + other[j]) * 0x1p-50;
+      const double margin = (std::max(std::abs(f[j]), std::abs(q[j])) + other[j]) * 0x1p-50;
       if (f[j] - q[j] > margin) better = true;
     }
     return better;
