@@ -7,6 +7,7 @@
 #include <numbers>
 
 #include "hdmm/emla/stages.hpp"
+#include "hdmm/scalar/lane_reductions.hpp"
 
 namespace hdmm::selection {
 
@@ -42,44 +43,62 @@ PartCheck judgedPart(PartLimit l, double required, double available, double requ
   return c;
 }
 
-// max_k demand(k) against a constant bound, with its time and the first sample beyond; fed
-// sample by sample, so that one pass over the duty serves several checks.
+// The duty's series are streamed kLanes samples per step (scalar/lane_reductions.hpp): every
+// check below is one pass over the blocks, with the same per-sample arithmetic and the same
+// first samples as a scalar loop; only the sums are added in another order (to rounding).
+template <class F>
+void forEachBlock(std::size_t n, F f) {
+  for (std::size_t k0 = 0; k0 < n; k0 += kLanes) f(k0, LaneBlock(k0, n));
+}
+
+// max_k demand(k) against a constant bound, with its time and the first sample beyond.
 struct PeakOf {
-  double available, peak = 0, first = kPartNaN;
-  std::size_t k_peak = 0;
-  void add(std::size_t k, double d, double dt) {
-    if (d > peak) peak = d, k_peak = k;
-    if (std::isnan(first) && study::beyondBound(d, available)) first = static_cast<double>(k) * dt;
+  explicit PeakOf(double bound) : available(bound) {}
+  double available;
+  LanePeak lanes;
+  void add(const Lanes& d, const LaneBlock& b) {
+    lanes.add(d, b, available, study::kBoundTolerance);
   }
   PartCheck judged(PartLimit l, double dt) const {
-    return judgedPart(l, peak, available, static_cast<double>(k_peak) * dt, first);
+    std::size_t k = 0;
+    const double peak = lanes.value(k);
+    const std::int64_t first = lanes.firstBeyond();
+    return judgedPart(l, peak, available, static_cast<double>(k) * dt,
+                      first == kNoSample ? kPartNaN : static_cast<double>(first) * dt);
   }
 };
 
-// demand(k) against a bound that changes along the duty (the unsupported length): the sample
-// of the highest demand / allowed binds; k_idle (the longest length) when nothing demands.
+// demand(k) against a bound at_1m / l(k)^2 that changes along the duty (the unsupported length
+// l: buckling, whirling), compared as d l^2 against at_1m, no division per sample. The sample
+// of the highest d l^2 / at_1m binds (its first); a sample with l <= 0 is unbounded.
 struct VaryingOf {
-  double worst = -1, first = kPartNaN, required = 0, available = kPartInfinity;
-  std::size_t k_bind = 0;
-  bool any = false;
-  // Fed the demand d at a sample whose bound is at_1m / l^2 (buckling, whirling): the ratio is
-  // d l^2 / at_1m, no division per sample (inv_at_1m = 1 / at_1m); l <= 0 is unbounded.
-  void addOverLengthSquared(std::size_t k, double d, double l, double at_1m, double inv_at_1m,
-                            double dt) {
-    if (!(d > 0)) return;
-    const double l2 = l > 0 ? l * l : 0.0, ratio = d * l2 * inv_at_1m;
-    if (!any || ratio > worst)
-      worst = ratio, k_bind = k, required = d, available = l2 > 0 ? at_1m / l2 : kPartInfinity;
-    any = true;
-    if (std::isnan(first) && l2 > 0 && !(d * l2 <= at_1m * (1 + study::kBoundTolerance)))
-      first = static_cast<double>(k) * dt;
+  explicit VaryingOf(double bound_at_1m) : at_1m(bound_at_1m), inv_at_1m(1 / bound_at_1m) {}
+  double at_1m, inv_at_1m;
+  Lanes worst = -1.0;
+  LaneInts at = 0, first = kNoSample;
+  void add(const Lanes& d, const Lanes& l, const LaneBlock& b) {
+    const LaneMask demand = b.valid && d > 0.0;
+    const Lanes l2 = select(l > 0.0, l * l, Lanes(0.0)), dl2 = d * l2;
+    const LaneMask higher = demand && dl2 * inv_at_1m > worst;
+    worst = select(higher, dl2 * inv_at_1m, worst);
+    at = select(higher, b.k, at);
+    const LaneMask beyond =
+        demand && l2 > 0.0 && !(dl2 <= Lanes(at_1m * (1 + study::kBoundTolerance)));
+    first = min(first, select(beyond, b.k, LaneInts(kNoSample)));
   }
-  // idle_available: the bound at k_idle, for a duty with no demand.
-  PartCheck judged(PartLimit l, std::size_t n, double dt, std::size_t k_idle, double idle_available,
-                   std::size_t& k_out) const {
-    k_out = any ? k_bind : k_idle;
-    const double avail = any ? available : n ? idle_available : kPartInfinity;
-    return judgedPart(l, any ? required : 0.0, avail, static_cast<double>(k_out) * dt, first);
+  // demand(k) and l(k) at one sample; k_idle (the longest length) binds when nothing demands.
+  template <class Demand, class Length>
+  PartCheck judged(PartLimit l, std::size_t n, double dt, std::size_t k_idle, Demand demand,
+                   Length length, std::size_t& k_out) const {
+    double ratio = 0;
+    largestLane(worst, at, ratio, k_out);
+    const bool any = ratio >= 0;
+    if (!any) k_out = k_idle;
+    const double len = n ? length(k_out) : 0.0, l2 = len > 0 ? len * len : 0.0;
+    const double avail = !n ? kPartInfinity : l2 > 0 ? at_1m / l2 : kPartInfinity;
+    const std::int64_t f = minOf(first);
+    return judgedPart(l, any ? demand(k_out) : 0.0, avail, static_cast<double>(k_out) * dt,
+                      f == kNoSample ? kPartNaN : static_cast<double>(f) * dt);
   }
 };
 
@@ -88,49 +107,65 @@ struct VaryingOf {
 struct CubicSums {
   double cubes = 0, weights = 0;
   bool time_weighted = false;
-  void add(double x, double speed, double dt) {
-    const double a = std::abs(x), w = std::abs(speed) * dt;
-    cubes += a * a * a * w, weights += w;
-  }
   double mean() const { return weights > 0 ? std::cbrt(cubes / weights) : 0.0; }
 };
+struct CubicLanes {
+  Lanes cubes = 0.0, weights = 0.0;
+  void add(const Lanes& x, const Lanes& w_dt, const LaneBlock& b) {
+    const Lanes a = abs(x);
+    cubes += select(b.valid, a * a * a * w_dt, Lanes(0.0));
+    weights += select(b.valid, w_dt, Lanes(0.0));
+  }
+  CubicSums sums() const { return {sumOf(cubes), sumOf(weights), false}; }
+};
 
-// When nothing turned (no weight), the time-weighted sums instead.
+// When nothing turned (no weight), the time-weighted sums instead. x: a block at k0.
 template <class X>
 void timeWeightedIfStill(CubicSums& s, std::size_t n, double dt, X x) {
   if (s.weights > 0) return;
-  s = CubicSums{0, 0, true};
-  for (std::size_t k = 0; k < n; ++k) {
-    const double a = std::abs(x(k));
-    s.cubes += a * a * a * dt, s.weights += dt;
-  }
+  CubicLanes t;
+  forEachBlock(n, [&](std::size_t k0, const LaneBlock& b) { t.add(x(k0), Lanes(dt), b); });
+  s = t.sums();
+  s.time_weighted = true;
 }
 
-// First time the running sum of |x|^3 w passes budget (NaN if it never does).
+// First time the running sum of |x|^3 w passes budget (NaN if it never does): block sums, and
+// sample by sample in the block where it passes.
 template <class X, class Speed>
 double budgetUsedUp_s(std::size_t n, double dt, const CubicSums& s, X x, Speed speed,
                       double budget) {
   double used = 0;
-  for (std::size_t k = 0; k < n; ++k) {
-    const double a = std::abs(x(k));
-    used += a * a * a * (s.time_weighted ? dt : std::abs(speed(k)) * dt);
-    if (used > budget) return static_cast<double>(k) * dt;
+  for (std::size_t k0 = 0; k0 < n; k0 += kLanes) {
+    const LaneBlock b(k0, n);
+    const Lanes a = abs(x(k0)), w = s.time_weighted ? Lanes(dt) : abs(speed(k0)) * dt;
+    const Lanes c = select(b.valid, a * a * a * w, Lanes(0.0));
+    const double block = sumOf(c);
+    if (!(used + block > budget)) {
+      used += block;
+      continue;
+    }
+    for (int l = 0; l < kLanes; ++l) {
+      used += c[l];
+      if (used > budget) return static_cast<double>(k0 + static_cast<std::size_t>(l)) * dt;
+    }
   }
   return kPartNaN;
 }
 
+// torque, speed: the output torque and speed, blocks at k0.
 template <class Torque, class Speed>
 GearheadCheck gearheadChecks(const GearheadLimits& g, std::size_t n, double dt, Torque torque,
                              Speed speed) {
   GearheadCheck out;
-  PeakOf peak_torque{g.peak_output_torque_N_m}, input_speed{g.max_input_speed_rad_s};
-  CubicSums sums;
-  for (std::size_t k = 0; k < n; ++k) {  // one pass for the three
-    const double t = torque(k), w = speed(k);
-    peak_torque.add(k, std::abs(t), dt);
-    sums.add(t, w, dt);
-    input_speed.add(k, std::abs(g.ratio * w), dt);
-  }
+  PeakOf peak_torque(g.peak_output_torque_N_m), input_speed(g.max_input_speed_rad_s);
+  CubicLanes lanes;
+  forEachBlock(n, [&](std::size_t k0, const LaneBlock& b) {  // one pass for the three
+    const Lanes t = torque(k0), w = speed(k0);
+    peak_torque.add(abs(t), b);
+    lanes.add(t, abs(w) * dt, b);
+    input_speed.add(abs(g.ratio * w), b);
+  });
+  CubicSums sums = lanes.sums();
   timeWeightedIfStill(sums, n, dt, torque);
   out.checks[0] = peak_torque.judged(PartLimit::GearheadPeakTorque, dt);
   const double mean = sums.mean(), rated = g.rated_output_torque_N_m;
@@ -154,9 +189,10 @@ emla::TransmissionFactors screwFactors(const ScrewLimits& s) {
 
 // The drivetrain's rule (emla/stages.hxx): forward when F v > 0, back-driven when F v < 0,
 // holding (v = 0) at the back-driving factor without self-locking's sign.
-double shaftTorque(const emla::TransmissionFactors& t, double force_N, double speed_m_s) {
-  const double p = force_N * speed_m_s;
-  return force_N * (p > 0 ? t.forward : p < 0 ? t.back : t.held);
+template <class S>
+S shaftTorque(const emla::TransmissionFactors& t, const S& force_N, const S& speed_m_s) {
+  const S p = force_N * speed_m_s;
+  return force_N * select(p > S(0.0), S(t.forward), select(p < S(0.0), S(t.back), S(t.held)));
 }
 
 std::size_t dutySamples(const ScrewDuty& d) {
@@ -273,8 +309,8 @@ GearheadCheck checkGearhead(const GearheadLimits& g, const GearheadDuty& d) {
   assert(d.output_torque_N_m.size() == d.output_speed_rad_s.size());
   const std::size_t n = std::min(d.output_torque_N_m.size(), d.output_speed_rad_s.size());
   return gearheadChecks(
-      g, n, d.dt_s, [&](std::size_t k) { return d.output_torque_N_m[k]; },
-      [&](std::size_t k) { return d.output_speed_rad_s[k]; });
+      g, n, d.dt_s, [&](std::size_t k0) { return lanesAt(d.output_torque_N_m, k0); },
+      [&](std::size_t k0) { return lanesAt(d.output_speed_rad_s, k0); });
 }
 
 GearheadCheck checkGearhead(const GearheadLimits& g, const ScrewLimits& s, const ScrewDuty& d) {
@@ -282,8 +318,10 @@ GearheadCheck checkGearhead(const GearheadLimits& g, const ScrewLimits& s, const
   const double alpha = kPartTwoPi / s.lead_m;
   return gearheadChecks(
       g, dutySamples(d), d.dt_s,
-      [&](std::size_t k) { return shaftTorque(t, d.force_N[k], d.speed_m_s[k]); },
-      [&](std::size_t k) { return alpha * d.speed_m_s[k]; });
+      [&](std::size_t k0) {
+        return shaftTorque(t, lanesAt(d.force_N, k0), lanesAt(d.speed_m_s, k0));
+      },
+      [&](std::size_t k0) { return alpha * lanesAt(d.speed_m_s, k0); });
 }
 
 ScrewCheck checkScrew(const ScrewLimits& s, const ScrewMounting& m, const ScrewDuty& d,
@@ -292,34 +330,34 @@ ScrewCheck checkScrew(const ScrewLimits& s, const ScrewMounting& m, const ScrewD
   const std::size_t n = dutySamples(d);
   const double dt = d.dt_s, alpha = kPartTwoPi / s.lead_m;
   const double cycle_end = n ? static_cast<double>(n - 1) * dt : 0.0;
-  const auto force = [&](std::size_t k) { return d.force_N[k]; };
-  const auto shaft_speed = [&](std::size_t k) { return std::abs(alpha * d.speed_m_s[k]); };
+  const double sign = m.pull_compresses ? -1.0 : 1.0;
+  const auto force = [&](std::size_t k0) { return lanesAt(d.force_N, k0); };
+  const auto shaft_speed = [&](std::size_t k0) { return abs(alpha * lanesAt(d.speed_m_s, k0)); };
   const auto length = [&](std::size_t k) { return m.unsupportedLength_m(d.stroke_m[k]); };
+  const auto lengths = [&](std::size_t k0) {
+    return Lanes(m.unsupported_length_at_zero_stroke_m) +
+           m.unsupported_length_per_stroke * lanesAt(d.stroke_m, k0);
+  };
   out.cycle_time_s = d.cycle_time_s > 0 ? d.cycle_time_s : static_cast<double>(n) * dt;
 
-  // Both length bounds scale with 1 / L^2: their values at 1 m, once; per sample d L^2 against
-  // them.
+  // Both length bounds scale with 1 / L^2: their values at 1 m, once.
   const double buckling_1m = m.buckling_fraction * eulerBucklingLoad_N(s, m, 1.0);
   const double whirling_1m = m.critical_speed_fraction * criticalSpeed_rad_s(s, m, 1.0);
-  const auto per_length_squared = [](double at_1m, double l) {
-    return l > 0 ? at_1m / (l * l) : kPartInfinity;
-  };
-  const double inv_buckling_1m = 1 / buckling_1m, inv_whirling_1m = 1 / whirling_1m;
-  const double sign = m.pull_compresses ? -1.0 : 1.0;
-  CubicSums sums;
-  PeakOf static_load{s.static_load_rating_N / m.static_safety_factor}, nut{s.max_speed_rad_s};
-  VaryingOf buckling, whirling;
-  std::size_t k_longest = 0;
-  double longest = n ? length(0) : 0.0;
-  for (std::size_t k = 0; k < n; ++k) {  // one pass for every check but the life's first time
-    const double f = force(k), w = shaft_speed(k), l = length(k);
-    sums.add(f, w, dt);
-    static_load.add(k, std::abs(f), dt);
-    nut.add(k, w, dt);
-    if (l > longest) longest = l, k_longest = k;
-    buckling.addOverLengthSquared(k, sign * f, l, buckling_1m, inv_buckling_1m, dt);
-    whirling.addOverLengthSquared(k, w, l, whirling_1m, inv_whirling_1m, dt);
-  }
+  CubicLanes lanes;
+  PeakOf static_load(s.static_load_rating_N / m.static_safety_factor), nut(s.max_speed_rad_s);
+  VaryingOf buckling(buckling_1m), whirling(whirling_1m);
+  LanePeak longest;  // the sample of the longest length, its first
+  // One pass for every check but the life's first time.
+  forEachBlock(n, [&](std::size_t k0, const LaneBlock& b) {
+    const Lanes f = force(k0), w = shaft_speed(k0), l = lengths(k0);
+    lanes.add(f, w * dt, b);
+    static_load.add(abs(f), b);
+    nut.add(w, b);
+    longest.add(l, b, kPartInfinity, 0);
+    buckling.add(sign * f, l, b);
+    whirling.add(w, l, b);
+  });
+  CubicSums sums = lanes.sums();
   timeWeightedIfStill(sums, n, dt, force);
 
   // L10 life: F_m, the revolutions per cycle and the life in hours.
@@ -340,11 +378,16 @@ ScrewCheck checkScrew(const ScrewLimits& s, const ScrewMounting& m, const ScrewD
   out.checks[0] =
       judgedPart(PartLimit::ScrewLife, required_life_h, out.life_h, cycle_end, life_first);
   out.checks[1] = static_load.judged(PartLimit::ScrewStaticLoad, dt);
+  // The longest length's first sample (from 0: a duty of lengths <= 0 keeps sample 0).
+  std::size_t k_longest = 0;
+  if (n) longest.value(k_longest);
   std::size_t k_buckling = 0, k_whirling = 0;
-  out.checks[2] = buckling.judged(PartLimit::ScrewBuckling, n, dt, k_longest,
-                                  per_length_squared(buckling_1m, longest), k_buckling);
-  out.checks[3] = whirling.judged(PartLimit::ScrewCriticalSpeed, n, dt, k_longest,
-                                  per_length_squared(whirling_1m, longest), k_whirling);
+  out.checks[2] = buckling.judged(
+      PartLimit::ScrewBuckling, n, dt, k_longest,
+      [&](std::size_t k) { return sign * d.force_N[k]; }, length, k_buckling);
+  out.checks[3] = whirling.judged(
+      PartLimit::ScrewCriticalSpeed, n, dt, k_longest,
+      [&](std::size_t k) { return std::abs(alpha * d.speed_m_s[k]); }, length, k_whirling);
   out.buckling_length_m = n ? length(k_buckling) : 0.0;
   out.whirling_length_m = n ? length(k_whirling) : 0.0;
   out.checks[4] = nut.judged(PartLimit::ScrewNutSpeed, dt);

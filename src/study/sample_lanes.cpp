@@ -4,20 +4,11 @@
 #include <cmath>
 #include <limits>
 
+#include "hdmm/scalar/lane_reductions.hpp"
 #include "hdmm/study/actuator_stream.hpp"  // HDMM_FLATTEN
 
 namespace hdmm::study {
 namespace {
-
-constexpr std::int64_t kNever = std::numeric_limits<std::int64_t>::max();
-
-// Samples k0 .. k0 + kLanes - 1 of x; past its end, its last sample again.
-Lanes block(const std::vector<double>& x, std::size_t k0) {
-  if (k0 + kLanes <= x.size()) return loadLanes(x.data() + k0);
-  Lanes r;
-  for (int l = 0; l < kLanes; ++l) r.set(l, x[std::min(k0 + l, x.size() - 1)]);
-  return r;
-}
 
 // Lane l of the result: lane l - 1 of v, lane 0 the last of `before` (the block before).
 Lanes fromBefore(const Lanes& before, const Lanes& v) {
@@ -34,44 +25,17 @@ Lanes fromAfter(const Lanes& v, const Lanes& after) {
   return r;
 }
 
-LaneInts laneIndex(std::size_t k0) {
-  LaneInts::Bits b;
-  for (int l = 0; l < kLanes; ++l) b[l] = static_cast<std::int64_t>(k0) + l;
-  return LaneInts(b);
-}
-
-// The largest of the lanes and the earliest sample holding it (`at`: per lane, its first).
-void largest(const Lanes& value, const LaneInts& at, double& out, std::size_t& sample) {
-  out = value[0];
-  std::int64_t k = at[0];
-  for (int l = 1; l < kLanes; ++l)
-    if (value[l] > out || (value[l] == out && at[l] < k)) out = value[l], k = at[l];
-  sample = static_cast<std::size_t>(k);
-}
-
-double sum(const Lanes& v) {
-  double s = 0;
-  for (int l = 0; l < kLanes; ++l) s += v[l];
-  return s;
-}
-
 struct PeakLanes {  // a ChainPeaks limit, per lane
-  Lanes required = 0.0;
-  LaneInts at = 0, first_failure = kNever;
-  void add(const Lanes& x, const LaneMask& valid, const LaneInts& k, double available) {
-    const LaneMask higher = valid && x > required;
-    required = select(higher, x, required);
-    at = select(higher, k, at);
-    // beyondBound, lane by lane; the first such sample per lane.
-    const LaneMask beyond = valid && !(x <= Lanes(available * (1 + kBoundTolerance)));
-    first_failure = select(beyond && !(first_failure < LaneInts(kNever)), k, first_failure);
+  LanePeak lanes;
+  void add(const Lanes& x, const LaneBlock& b, double available) {
+    lanes.add(x, b, available, kBoundTolerance);  // beyondBound, lane by lane
   }
   void finish(LimitCheck& c, double dt) const {
     std::size_t k = 0;
-    largest(required, at, c.required, k);
+    c.required = lanes.value(k);
     c.required_t_s = static_cast<double>(k) * dt;
-    const std::int64_t first = minOf(first_failure);
-    if (first != kNever) c.first_failure_t_s = static_cast<double>(first) * dt;
+    const std::int64_t first = lanes.firstBeyond();
+    if (first != kNoSample) c.first_failure_t_s = static_cast<double>(first) * dt;
   }
 };
 
@@ -110,10 +74,10 @@ class SampleLanes {
     const std::size_t k0 = b * kLanes;
     const Lanes m(m_);
     const emla::LoadPoint<Lanes> load{
-        block(L_.f0_N[a_], k0) + m * block(L_.f1_N_kg[a_], k0), block(L_.speed_m_s[a_], k0),
-        block(L_.accel_m_s2[a_], k0),
-        block(L_.f0_rate_N_s[a_], k0) + m * block(L_.f1_rate_N_s_kg[a_], k0),
-        block(L_.f0_rate2_N_s2[a_], k0) + m * block(L_.f1_rate2_N_s2_kg[a_], k0)};
+        lanesAt(L_.f0_N[a_], k0) + m * lanesAt(L_.f1_N_kg[a_], k0), lanesAt(L_.speed_m_s[a_], k0),
+        lanesAt(L_.accel_m_s2[a_], k0),
+        lanesAt(L_.f0_rate_N_s[a_], k0) + m * lanesAt(L_.f1_rate_N_s_kg[a_], k0),
+        lanesAt(L_.f0_rate2_N_s2[a_], k0) + m * lanesAt(L_.f1_rate2_N_s2_kg[a_], k0)};
     emla::mechanicalSide(p_, c_, load, out);
   }
 
@@ -121,9 +85,10 @@ class SampleLanes {
                          const Lanes& before_iq, const emla::EmlaSample<Lanes>* ahead,
                          std::vector<double>* dc_sum) {
     const std::size_t k0 = b * kLanes;
-    const LaneInts k = laneIndex(k0);
+    const LaneBlock lb(k0, n_);
+    const LaneInts& k = lb.k;
+    const LaneMask& valid = lb.valid;
     const Lanes kr = toReal(k);
-    const LaneMask valid = kr < Lanes(static_cast<double>(n_));
     Lanes did = 0.0, diq = 0.0;
     if (n_ > 1) {
       const Lanes id = here.i_d_A, iq = here.i_q_A;
@@ -141,8 +106,8 @@ class SampleLanes {
     }
     emla::electricalSide(p_, c_, eo_, did, diq, here);
     const Lanes m(m_);
-    const Lanes force = block(L_.f0_N[a_], k0) + m * block(L_.f1_N_kg[a_], k0);
-    const Lanes speed = block(L_.speed_m_s[a_], k0);
+    const Lanes force = lanesAt(L_.f0_N[a_], k0) + m * lanesAt(L_.f1_N_kg[a_], k0);
+    const Lanes speed = lanesAt(L_.speed_m_s[a_], k0);
     const MetricSample<Lanes> x =
         metricSample<Lanes, Lanes>(here, force, speed, Lanes(threshold_), L_.dt_s, nullptr);
 
@@ -160,8 +125,8 @@ class SampleLanes {
     battery_ += select(valid, here.battery_power_W, Lanes(0.0));
     if (b == 0) first_battery_ = here.battery_power_W[0];
     if (k0 + kLanes >= n_) last_battery_ = here.battery_power_W[static_cast<int>(n_ - 1 - k0)];
-    current_.add(here.current_A, valid, k, p_.motor.peak_current_A);
-    voltage_.add(here.voltage_V, valid, k, p_.voltageLimit_V());
+    current_.add(here.current_A, lb, p_.motor.peak_current_A);
+    voltage_.add(here.voltage_V, lb, p_.voltageLimit_V());
     if (dc_sum) {
       const std::size_t count = std::min<std::size_t>(kLanes, n_ - k0);
       for (std::size_t l = 0; l < count; ++l)
@@ -172,18 +137,18 @@ class SampleLanes {
   void finish(SampleLanesRun& out) const {
     MetricSummary<double>& s = out.summary;
     const double n = static_cast<double>(n_), dt = L_.dt_s;
-    largest(peak_force_, peak_force_at_, s.peak_force_N, s.peak_force_sample);
+    largestLane(peak_force_, peak_force_at_, s.peak_force_N, s.peak_force_sample);
     for (int l = 0; l < kLanes; ++l) {
       s.peak_power_W = std::max(s.peak_power_W, peak_power_[l]);
       s.peak_speed_m_s = std::max(s.peak_speed_m_s, peak_speed_[l]);
     }
-    s.rms_force_N = std::sqrt(sum(sum_f2_) / n);
-    const double weight = sum(weight_);
-    s.mean_efficiency_dc = weight > 0.0 ? sum(weighted_) / weight : 0.0;
+    s.rms_force_N = std::sqrt(sumOf(sum_f2_) / n);
+    const double weight = sumOf(weight_);
+    s.mean_efficiency_dc = weight > 0.0 ? sumOf(weighted_) / weight : 0.0;
     std::int64_t outside = 0;
     for (int l = 0; l < kLanes; ++l) outside += outside_[l];
     s.share_outside_continuous = static_cast<double>(outside) / n;
-    s.energy_J = dt * (sum(battery_) - 0.5 * (first_battery_ + last_battery_));
+    s.energy_J = dt * (sumOf(battery_) - 0.5 * (first_battery_ + last_battery_));
     current_.finish(out.peaks.current, dt);
     voltage_.finish(out.peaks.voltage, dt);
   }

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <numbers>
 #include <vector>
@@ -424,6 +425,114 @@ TEST(PartChecks, NamesKeysAndUnits) {
   EXPECT_STREQ(partLimitName(PartLimit::GearheadInputSpeed), "gearhead input speed");
   EXPECT_STREQ(partLimitUnit(PartLimit::GearheadInputSpeed), "rad_s");
   EXPECT_STREQ(endFixityName(EndFixity::FixedPinned), "fixed-pinned");
+}
+
+// The checks stream the duty eight samples per step. A plain loop over the samples, written here
+// from the formulas, must find the same values, binding samples and first failures on random
+// duties of every length around the blocks' (1 to 17 samples, and 1,001), with capacities set
+// so that every check fails part-way.
+struct PlainPeak {
+  double peak = 0;
+  std::size_t at = 0;
+  double first = std::numeric_limits<double>::quiet_NaN();
+  void add(std::size_t k, double x, double bound, double dt) {
+    if (x > peak) peak = x, at = k;
+    if (std::isnan(first) && !(x <= bound * (1 + 1e-9))) first = static_cast<double>(k) * dt;
+  }
+};
+
+TEST(PartChecks, StreamedChecksEqualAPlainLoopOnRandomDutiesOfAnyLength) {
+  std::uint64_t state = 12345;
+  const auto uniform = [&state](double lo, double hi) {  // a 64-bit LCG: the same on any system
+    state = state * 6364136223846793005ULL + 1442695040888963407ULL;
+    return lo + (hi - lo) * static_cast<double>(state >> 11) * 0x1.0p-53;
+  };
+  std::vector<std::size_t> lengths = {1001};
+  for (std::size_t n = 1; n <= 17; ++n) lengths.push_back(n);
+  for (const std::size_t n : lengths) {
+    SCOPED_TRACE(n);
+    std::vector<double> force(n), speed(n), stroke(n);
+    for (std::size_t k = 0; k < n; ++k)
+      force[k] = uniform(-40000, 40000), speed[k] = uniform(-0.2, 0.2), stroke[k] = uniform(0, 0.6);
+    const double dt = 0.01;
+    const ScrewDuty duty{force, speed, stroke, dt, 0.0};
+    ScrewLimits s = screw32();
+    s.static_load_rating_N = 2 * 30000;  // C0a / s0 = 30 kN: fails where |F| > 30 kN
+    s.max_speed_rad_s = 80;              // 2 pi 0.2 / 0.01 = 126 rad/s at most
+    ScrewMounting m = actuatorMounting();
+    const double alpha = 2 * kPi / s.lead_m;
+    const double buckling_1m = m.buckling_fraction * eulerBucklingLoad_N(s, m, 1.0);
+    const double whirling_1m = m.critical_speed_fraction * criticalSpeed_rad_s(s, m, 1.0);
+    // The plain loop.
+    PlainPeak static_load, nut;
+    double cubes = 0, weights = 0, worst_b = -1, worst_w = -1;
+    std::size_t at_b = 0, at_w = 0;
+    for (std::size_t k = 0; k < n; ++k) {
+      const double f = force[k], w = std::abs(alpha * speed[k]),
+                   l = m.unsupportedLength_m(stroke[k]);
+      cubes += std::abs(f) * f * f * w * dt, weights += w * dt;
+      static_load.add(k, std::abs(f), 30000, dt);
+      nut.add(k, w, 80, dt);
+      if (f > 0 && f * l * l / buckling_1m > worst_b) worst_b = f * l * l / buckling_1m, at_b = k;
+      if (w > 0 && w * l * l / whirling_1m > worst_w) worst_w = w * l * l / whirling_1m, at_w = k;
+    }
+    const double f_m = std::cbrt(cubes / weights);
+    const double life_h = std::pow(s.dynamic_load_rating_N / f_m, 3) * 1e6 / (weights / (2 * kPi)) *
+                          (static_cast<double>(n) * dt) / 3600;
+    // Ask for twice the life: it fails where the damage passes half the cycle's.
+    const ScrewCheck c = checkScrew(s, m, duty, 2 * life_h);
+    expectRelative(c.cubic_mean_load_N, f_m);
+    expectRelative(c.life_h, life_h);
+    double used = 0, life_first = std::numeric_limits<double>::quiet_NaN();
+    for (std::size_t k = 0; k < n && std::isnan(life_first); ++k) {
+      used += std::abs(force[k]) * force[k] * force[k] * std::abs(alpha * speed[k]) * dt;
+      if (used > cubes / 2) life_first = static_cast<double>(k) * dt;
+    }
+    const PartCheck& life = c.check(PartLimit::ScrewLife);
+    EXPECT_FALSE(life.pass);
+    if (n > 1) EXPECT_EQ(life.first_failure_t_s, life_first);
+    for (const auto& [limit, plain] : {std::pair{PartLimit::ScrewStaticLoad, static_load},
+                                       std::pair{PartLimit::ScrewNutSpeed, nut}}) {
+      const PartCheck& p = c.check(limit);
+      EXPECT_EQ(p.required, plain.peak) << partLimitName(limit);
+      EXPECT_EQ(p.required_t_s, static_cast<double>(plain.at) * dt) << partLimitName(limit);
+      if (std::isnan(plain.first))
+        EXPECT_TRUE(std::isnan(p.first_failure_t_s)) << partLimitName(limit);
+      else
+        EXPECT_EQ(p.first_failure_t_s, plain.first) << partLimitName(limit);
+    }
+    if (worst_b >= 0) {
+      EXPECT_EQ(c.check(PartLimit::ScrewBuckling).required, force[at_b]);
+      EXPECT_EQ(c.check(PartLimit::ScrewBuckling).required_t_s, static_cast<double>(at_b) * dt);
+    }
+    EXPECT_EQ(c.check(PartLimit::ScrewCriticalSpeed).required, std::abs(alpha * speed[at_w]));
+    EXPECT_EQ(c.check(PartLimit::ScrewCriticalSpeed).required_t_s, static_cast<double>(at_w) * dt);
+
+    // The gearhead on the same duty: its torque by the screw stage's rule, quadrant by quadrant.
+    PlainPeak torque_peak, input;
+    double t_cubes = 0;
+    for (std::size_t k = 0; k < n; ++k) {
+      const double t = screwShaftTorque_N_m(s, force[k], speed[k]), w = alpha * speed[k];
+      torque_peak.add(k, std::abs(t), 400, dt);
+      input.add(k, std::abs(10 * w), 900, dt);
+      t_cubes += std::abs(t) * t * t * std::abs(w) * dt;
+    }
+    GearheadLimits g;
+    g.ratio = 10, g.rated_output_torque_N_m = 100, g.peak_output_torque_N_m = 400;
+    g.max_input_speed_rad_s = 900;
+    const GearheadCheck gc = checkGearhead(g, s, duty);
+    expectRelative(gc.cubic_mean_torque_N_m, std::cbrt(t_cubes / weights));
+    for (const auto& [limit, plain] : {std::pair{PartLimit::GearheadPeakTorque, torque_peak},
+                                       std::pair{PartLimit::GearheadInputSpeed, input}}) {
+      const PartCheck& p = gc.check(limit);
+      EXPECT_EQ(p.required, plain.peak) << partLimitName(limit);
+      EXPECT_EQ(p.required_t_s, static_cast<double>(plain.at) * dt) << partLimitName(limit);
+      if (std::isnan(plain.first))
+        EXPECT_TRUE(std::isnan(p.first_failure_t_s)) << partLimitName(limit);
+      else
+        EXPECT_EQ(p.first_failure_t_s, plain.first) << partLimitName(limit);
+    }
+  }
 }
 
 }  // namespace
