@@ -7,6 +7,7 @@
 #include <limits>
 
 #include "hdmm/emla/efficiency_map.hpp"
+#include "hdmm/scalar/lane_reductions.hpp"
 
 namespace hdmm::study {
 
@@ -193,19 +194,27 @@ ActuatorSizing sizeActuator(const emla::EmlaParams& p, const AffineLoads& loads,
   // The load side: forces, speeds and the heat budget, sample by sample.
   const std::vector<double>&f0 = loads.f0_N[a], &f1 = loads.f1_N_kg[a], &v = loads.speed_m_s[a];
   const std::size_t n = f0.size();
-  // One pass: the peak force and speed (their first samples), the RMS speed, the heat sum (the
-  // same order as the first-failure pass below, so the same number), the first sample too fast.
-  std::size_t k_force = 0, k_speed = 0, k_too_fast = n;
-  double sum_v2 = 0, heat_total = 0, f_best = n ? std::abs(f0[0] + m * f1[0]) : 0.0;
-  double v_best = n ? std::abs(v[0]) : 0.0;
-  for (std::size_t k = 0; k < n; ++k) {
-    const double fs = f0[k] + m * f1[k], f = std::abs(fs), vk = std::abs(v[k]);
-    if (f > f_best) f_best = f, k_force = k;
-    if (vk > v_best) v_best = vk, k_speed = k;
-    sum_v2 += v[k] * v[k];
-    heat_total += fs * fs;
-    if (k_too_fast == n && beyondBound(vk, s.available_speed_m_s)) k_too_fast = k;
+  // One pass, kLanes samples per step: the peak force and speed (their first samples), the RMS
+  // speed, the heat sum and the first sample too fast.
+  LanePeak force_peak, speed_peak;
+  Lanes sum_v2_lanes = 0.0, heat_lanes = 0.0;
+  const Lanes mass(m);
+  for (std::size_t k0 = 0; k0 < n; k0 += kLanes) {
+    const LaneBlock b(k0, n);
+    const Lanes fs = lanesAt(f0, k0) + mass * lanesAt(f1, k0), vk = lanesAt(v, k0);
+    force_peak.add(abs(fs), b, kInfinity, 0);
+    speed_peak.add(abs(vk), b, s.available_speed_m_s, kBoundTolerance);  // beyondBound
+    sum_v2_lanes += select(b.valid, vk * vk, Lanes(0.0));
+    heat_lanes += select(b.valid, fs * fs, Lanes(0.0));
   }
+  std::size_t k_force = 0, k_speed = 0;
+  if (n) {
+    force_peak.value(k_force);
+    speed_peak.value(k_speed);
+  }
+  const std::int64_t too_fast = speed_peak.firstBeyond();
+  const std::size_t k_too_fast = too_fast == kNoSample ? n : static_cast<std::size_t>(too_fast);
+  const double sum_v2 = sumOf(sum_v2_lanes), heat_total = sumOf(heat_lanes);
   s.rms_speed_m_s = n ? std::sqrt(sum_v2 / static_cast<double>(n)) : 0.0;
   const double f_at = f0.empty() ? 0.0 : f0[k_force] + m * f1[k_force];
   const double v_at = v.empty() ? 0.0 : v[k_force];
@@ -236,6 +245,9 @@ ActuatorSizing sizeActuator(const emla::EmlaParams& p, const AffineLoads& loads,
     heat += f * f;
     if (beyondBound(heat, budget)) thermal.first_failure_t_s = static_cast<double>(k) * dt;
   }
+  // The running sum adds in another order than the total: within rounding of the bound, the end.
+  if (overheats && !std::isfinite(thermal.first_failure_t_s))
+    thermal.first_failure_t_s = static_cast<double>(n - 1) * dt;
   LimitCheck& speed = s.check(Limit::Speed);
   speed.required = n ? std::abs(v[k_speed]) : 0.0;
   speed.available = s.available_speed_m_s;
