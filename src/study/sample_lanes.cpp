@@ -44,10 +44,16 @@ class SampleLanes {
   SampleLanes(const emla::EmlaParams& p, const AffineLoads& L, std::size_t a, double m,
               const emla::EvaluationOptions& eo, const MetricOptions& mo)
       : p_(p), c_(p), L_(L), a_(a), m_(m), eo_(eo), n_(L.samples()), inv_dt_(1.0 / L.dt_s) {
-    double peak = 0;  // the efficiency threshold, as ActuatorStream's pass ahead
-    for (std::size_t k = 0; k < n_; ++k)
-      peak = std::max(peak, std::abs((L.f0_N[a][k] + m * L.f1_N_kg[a][k]) * L.speed_m_s[a][k]));
-    threshold_ = efficiencyThreshold_W(mo, peak);
+    // The efficiency threshold, as ActuatorStream's pass ahead: max_k |F_k v_k|.
+    Lanes peak = 0.0;
+    for (std::size_t k0 = 0; k0 < n_; k0 += kLanes) {
+      const Lanes fv = abs((lanesAt(L.f0_N[a], k0) + Lanes(m) * lanesAt(L.f1_N_kg[a], k0)) *
+                           lanesAt(L.speed_m_s[a], k0));
+      peak = select(fv > peak, fv, peak);  // lanes past the end repeat the last sample
+    }
+    double largest = 0;
+    for (int l = 0; l < kLanes; ++l) largest = std::max(largest, peak[l]);
+    threshold_ = efficiencyThreshold_W(mo, largest);
   }
 
   SampleLanesRun run(std::vector<double>* dc_sum) {
