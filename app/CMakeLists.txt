@@ -4,6 +4,6 @@ add_executable(hdmm_cli main.cpp kinematics_command.cpp emla_map_command.cpp eml
   check_command.cpp select_command.cpp select_search.cpp interrupt.cpp output_target.cpp
   staging_dir.cpp)
 set_target_properties(hdmm_cli PROPERTIES OUTPUT_NAME hdmm)
-target_link_libraries(hdmm_cli PRIVATE hdmm::hdmm CLI11::CLI11 Threads::Threads)
+target_link_libraries(hdmm_cli PRIVATE hdmm::select CLI11::CLI11 Threads::Threads)
 target_compile_definitions(hdmm_cli PRIVATE HDMM_REFERENCE_CONFIG="${PROJECT_SOURCE_DIR}/configs/xs031.yaml")
 hdmm_unity_build(hdmm_cli)

@@ -49,24 +49,10 @@ add_library(hdmm
   study/sizing.cpp
   study/map_energy.cpp
   study/geometry_check.cpp
-  select/inertial_parameters.cpp
-  select/body_regressor.cpp
-  select/emla_body_model.cpp
-  select/emla_assembly.cpp
-  select/part_checks.cpp
-  select/candidate.cpp
-  select/objectives.cpp
-  select/exhaustive_search.cpp
-  select/nsga2_search.cpp
   io/yaml_reader.cpp
   io/machine_config.cpp
   io/trajectory_config.cpp
   io/emla_config.cpp
-  io/catalogue_config.cpp
-  io/select_config.cpp
-  io/design_config.cpp
-  io/selection_output.cpp
-  io/selection_report.cpp
   io/study_config.cpp
   io/kinematics_csv.cpp
   io/efficiency_map_csv.cpp
@@ -86,7 +72,30 @@ target_include_directories(hdmm PUBLIC
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(Threads REQUIRED)
+target_link_libraries(hdmm PUBLIC Eigen3::Eigen yaml-cpp hdmm_options PRIVATE nlohmann_json::nlohmann_json Threads::Threads)
+hdmm_unity_build(hdmm kinematics/ik_stepper_general.cpp dynamics/rnea.cpp)
+
+# Actuator selection (hdmm select) on top of the study: catalogues, candidates, the searches,
+# and their loading and outputs. Its own library, so that what needs only the study (the
+# config loader's fuzzer) does not build it.
+add_library(hdmm_select
+  select/inertial_parameters.cpp
+  select/body_regressor.cpp
+  select/emla_body_model.cpp
+  select/emla_assembly.cpp
+  select/part_checks.cpp
+  select/candidate.cpp
+  select/objectives.cpp
+  select/exhaustive_search.cpp
+  select/nsga2_search.cpp
+  io/catalogue_config.cpp
+  io/select_config.cpp
+  io/design_config.cpp
+  io/selection_output.cpp
+  io/selection_report.cpp
+)
+add_library(hdmm::select ALIAS hdmm_select)
 # NSGA-II (select/nsga2_search.cpp); pagmo brings Boost and TBB.
 find_package(pagmo REQUIRED)
-target_link_libraries(hdmm PUBLIC Eigen3::Eigen yaml-cpp hdmm_options PRIVATE nlohmann_json::nlohmann_json Threads::Threads Pagmo::pagmo)
-hdmm_unity_build(hdmm kinematics/ik_stepper_general.cpp dynamics/rnea.cpp select/nsga2_search.cpp)
+target_link_libraries(hdmm_select PUBLIC hdmm PRIVATE nlohmann_json::nlohmann_json Threads::Threads Pagmo::pagmo)
+hdmm_unity_build(hdmm_select select/nsga2_search.cpp)

@@ -3,7 +3,7 @@ include(GoogleTest)
 
 function(hdmm_add_test name source)
   add_executable(${name} ${source})
-  target_link_libraries(${name} PRIVATE hdmm::hdmm GTest::gtest_main ${ARGN})
+  target_link_libraries(${name} PRIVATE hdmm::select GTest::gtest_main ${ARGN})
   target_compile_definitions(${name} PRIVATE
     HDMM_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data"
     HDMM_CONFIG_DIR="${PROJECT_SOURCE_DIR}/configs")
