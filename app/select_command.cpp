@@ -72,17 +72,21 @@ void printSelection(const io::SelectionReport& r) {
   for (const io::SelectedDesign& d : r.designs) front += d.on_front ? 1 : 0;
   if (!r.designs.empty()) {
     std::printf("%zu designs kept, %zu on the Pareto front:\n", r.designs.size(), front);
-    std::printf("%4s %12s %9s %10s %12s  %-28s %s\n", "rank", "E kJ/cycle", "mass kg", "price EUR",
-                "peak DC kW", "binding (use %)", "parts");
+    // The energy per shift at the payload mix, when it is an objective (computed only then).
+    const bool shift =
+        std::ranges::find(r.objectives, selection::Objective::ShiftEnergy) != r.objectives.end();
+    std::printf("%4s %12s %9s %10s %12s%s  %-28s %s\n", "rank", "E kJ/cycle", "mass kg",
+                "price EUR", "peak DC kW", shift ? "  kWh/shift" : "", "binding (use %)", "parts");
     std::size_t shown_rows = 0;  // the first 20 of the front; all are in the files
     for (std::size_t i = 0; i < r.designs.size() && shown_rows < 20; ++i) {
       const selection::CandidateEvaluation& c = r.designs[i].evaluation;
       if (!r.designs[i].on_front) continue;
       ++shown_rows;
-      std::printf("%4zu %12s %9s %10s %12s  %-28s %s\n", i + 1,
+      const std::string per_shift = shift ? " " + shown(c.shift_energy_J / 3.6e6, "%10.3f") : "";
+      std::printf("%4zu %12s %9s %10s %12s%s  %-28s %s\n", i + 1,
                   shown(c.energy_J / 1e3, "%.3f").c_str(), shown(c.mass_kg, "%.1f").c_str(),
                   shown(c.price_EUR, "%.0f").c_str(),
-                  shown(c.peak_dc_power_W / 1e3, "%.2f").c_str(),
+                  shown(c.peak_dc_power_W / 1e3, "%.2f").c_str(), per_shift.c_str(),
                   (c.binding + " (" + shown(c.binding_utilisation_percent, "%.1f") + ")").c_str(),
                   io::designParts(c).c_str());
     }
@@ -138,7 +142,7 @@ int runSelect(const SelectArgs& args) {
   io::SelectionOptions options;
   selection::Catalogue catalogue;
   try {
-    options = io::loadSelectionOptions(args.config);
+    options = io::loadSelectionOptions(args.config, in.sweep.payloads_kg.back());
     catalogue = io::loadCatalogue(args.catalogue, interruptCheck());
   } catch (const ConfigError& e) {
     std::cerr << "error: " << e.what() << '\n';
@@ -180,6 +184,11 @@ int runSelect(const SelectArgs& args) {
       in.model, motion, in.emlas, report.payload_kg, options.required_life_h);
   problem.emla_options = in.sweep.emla;
   problem.metric_options = in.sweep.metrics;
+  if (std::ranges::find(options.objectives, selection::Objective::ShiftEnergy) !=
+      options.objectives.end()) {
+    problem.payload_mix = options.payload_mix;
+    problem.battery = in.battery;
+  }
   if (options.duty_strokes) selection::sizeForDutyStrokes(problem);
   for (selection::ActuatorSlot& slot : problem.slots) {
     slot.body.layout = options.layout;

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "hdmm/io/config_error.hpp"
 #include "hdmm/io/yaml_reader.hpp"
 
 namespace hdmm::io {
@@ -26,30 +27,53 @@ std::size_t whole(const YamlReader& r, const char* key, double lowest, double hi
   return static_cast<std::size_t>(v);
 }
 
+const std::string kObjectiveList = "energy_J, mass_kg, price_EUR, peak_dc_power_W, shift_energy_J";
+
+// Shares of at most 1 that sum to 1 (to 1e-9), each payload within the checked one.
+std::vector<selection::ShiftPayload> payloadMix(const YamlReader& r, double checked_kg) {
+  if (!r.has("payload_mix")) return {{checked_kg, 1.0}};
+  const std::vector<YamlReader> items = r.sequence("payload_mix");
+  if (items.empty() || items.size() > 100)
+    r.fail("payload_mix", "1 to 100 payloads, each {mass_kg, share}");
+  std::vector<selection::ShiftPayload> mix;
+  double total = 0;
+  for (const YamlReader& item : items) {
+    item.expectKeys({"mass_kg", "share"});
+    selection::ShiftPayload p{item.nonNegative("mass_kg"), item.positive("share")};
+    if (p.mass_kg > checked_kg * (1 + 1e-12))
+      item.fail("mass_kg", "at most the checked payload, the grid's largest: " +
+                               shownInMessage(checked_kg) + " kg");
+    if (p.share > 1) item.fail("share", "a share of the cycles in (0, 1]");
+    total += p.share;
+    mix.push_back(p);
+  }
+  if (std::abs(total - 1) > 1e-9)
+    r.fail("payload_mix", "shares summing to 1 (they sum to " + shownInMessage(total) + ")");
+  return mix;
+}
+
 }  // namespace
 
-SelectionOptions loadSelectionOptions(const std::string& file) {
+SelectionOptions loadSelectionOptions(const std::string& file, double checked_payload_kg) {
   const YamlReader config = YamlReader::fromFile(file);
   if (!config.has("selection"))
     config.fail("selection", "a selection section (at least its required_life_h)");
   const YamlReader r = config.child("selection");
   r.expectKeys({"required_life_h", "objectives", "search", "keep_designs", "layout", "stroke",
-                "screw_buckling_fixity", "screw_whirling_support", "nsga2"});
+                "screw_buckling_fixity", "screw_whirling_support", "nsga2", "payload_mix"});
   SelectionOptions o;
   o.required_life_h = r.positive("required_life_h");
   if (r.has("objectives")) {
     o.objectives.clear();
     const std::vector<YamlReader> items = r.sequence("objectives");
-    if (items.empty() || items.size() > 4)
-      r.fail("objectives", "one to four of energy_J, mass_kg, price_EUR, peak_dc_power_W");
+    if (items.empty() || items.size() > 4) r.fail("objectives", "one to four of " + kObjectiveList);
     for (std::size_t i = 0; i < items.size(); ++i) {
       const YamlReader& item = items[i];
       selection::Objective obj{};
       const YAML::Node& n = item.node();
       const std::string key = n.IsScalar() ? n.Scalar() : "";
       if (!selection::objectiveFromKey(key, obj))
-        item.failHere(YamlReader::render(n),
-                      "one of energy_J, mass_kg, price_EUR, peak_dc_power_W");
+        item.failHere(YamlReader::render(n), "one of " + kObjectiveList);
       for (const selection::Objective before : o.objectives)
         if (before == obj) item.failHere(YamlReader::render(n), "each objective once");
       o.objectives.push_back(obj);
@@ -74,6 +98,7 @@ SelectionOptions loadSelectionOptions(const std::string& file) {
     o.seed = static_cast<std::uint32_t>(whole(*g, "seed", 0, 4294967295.0, 1));
     o.continuous = g->flag("continuous", false);
   }
+  o.payload_mix = payloadMix(r, checked_payload_kg);
   return o;
 }
 

@@ -24,13 +24,16 @@ std::array<const char*, 2> axisTitles(Objective o) {
       return {"price (EUR)", "EUR"};
     case Objective::PeakDcPower:
       return {"peak DC power (kW)", "kW"};
+    case Objective::ShiftEnergy:
+      return {"battery energy per shift at the payload mix (kWh)", "kWh"};
   }
   return {"", ""};
 }
 
-// In the unit of the axis title: kJ and kW read better than J and W.
+// In the unit of the axis title: kJ, kW and kWh read better than J and W.
 double axisValue(const selection::CandidateEvaluation& c, Objective o) {
   const double v = selection::objectiveValue(c, o);
+  if (o == Objective::ShiftEnergy) return v / 3.6e6;
   return o == Objective::Energy || o == Objective::PeakDcPower ? v / 1e3 : v;
 }
 

@@ -180,6 +180,7 @@ CandidateEvaluation evaluateCandidate(const SelectionProblem& P,
   const std::size_t n = loads.samples();
   w.dc_power_W.assign(n, 0.0);
   w.force_N.resize(n);
+  double mix_energy_J = 0;
   for (std::size_t i = 0; i < P.slots.size(); ++i) {
     const ActuatorSlot& slot = P.slots[i];
     ActuatorEvaluation& e = c.actuators[i];
@@ -202,6 +203,14 @@ CandidateEvaluation evaluateCandidate(const SelectionProblem& P,
     e.screw = checkScrew(screw, mounting, duty, P.required_life_h);
     e.gearhead = checkGearhead(gearheadLimits(*e.parts.gearhead), screw, duty);
 
+    // The payload mix: the chain once more per payload other than the checked one.
+    for (const ShiftPayload& mix : P.payload_mix)
+      e.mix_energy_J +=
+          mix.share * (mix.mass_kg == m ? e.summary.energy_J
+                                        : study::runInSampleLanes(e.emla, loads, a, mix.mass_kg,
+                                                                  P.emla_options, P.metric_options)
+                                              .summary.energy_J);
+    mix_energy_J += e.mix_energy_J;
     c.energy_J += e.summary.energy_J;
     c.mass_kg += e.mass_kg;
     c.price_EUR += e.price_EUR;
@@ -209,6 +218,7 @@ CandidateEvaluation evaluateCandidate(const SelectionProblem& P,
       consider(c, e.emla.name, check.name, check.utilisation_percent);
   }
   for (const double p : w.dc_power_W) c.peak_dc_power_W = std::max(c.peak_dc_power_W, p);
+  if (!P.payload_mix.empty()) c.shift_energy_J = study::shiftEnergy_J(P.battery, mix_energy_J);
   return c;
 }
 

@@ -178,10 +178,12 @@ namespace {
 using Options = std::vector<std::size_t>;  // one option index per actuator of a set
 
 // A group's combination (or a whole design): its options, the additive objectives of each of
-// its actuators (energy, mass, price), its objective values, its binding.
+// its actuators (energy, mass, price, energy at the payload mix), its objective values, its
+// binding.
+using AdditiveParts = std::array<double, 4>;
 struct Point {
   Options opt;
-  std::vector<std::array<double, 3>> parts;
+  std::vector<AdditiveParts> parts;
   std::vector<double> values;
 };
 
@@ -208,8 +210,16 @@ void insertRanked(std::vector<Point>& ranked, const Point& p, std::size_t keep) 
   if (ranked.size() > keep) ranked.pop_back();
 }
 
-double additive(const std::array<double, 3>& parts, Objective o) {
-  return o == Objective::Energy ? parts[0] : o == Objective::Mass ? parts[1] : parts[2];
+// An objective that sums over the actuators, from their parts summed in actuator order as
+// evaluateCandidate sums them (the energy per shift is affine in the mix energies' sum).
+double additive(const std::vector<AdditiveParts>& parts, Objective o, const SelectionProblem& P) {
+  const std::size_t i = o == Objective::Energy  ? 0
+                        : o == Objective::Mass  ? 1
+                        : o == Objective::Price ? 2
+                                                : 3;
+  double v = 0;
+  for (const AdditiveParts& part : parts) v += part[i];
+  return o == Objective::ShiftEnergy ? study::shiftEnergy_J(P.battery, v) : v;
 }
 
 class Search {
@@ -370,14 +380,14 @@ class Search {
     Point p;
     p.opt = opt;
     for (const ActuatorEvaluation& e : c.actuators)
-      p.parts.push_back({e.summary.energy_J, e.mass_kg, e.price_EUR});
+      p.parts.push_back({e.summary.energy_J, e.mass_kg, e.price_EUR, e.mix_energy_J});
     // Sums in actuator order, as evaluateCandidate's (the whole machine's are then equal).
     for (const Objective o : o_.objectives) {
       double v = 0;
       if (o == Objective::PeakDcPower)
         v = c.peak_dc_power_W;  // only when the group is the whole machine
       else
-        for (const auto& part : p.parts) v += additive(part, o);
+        v = additive(p.parts, o, P_);
       p.values.push_back(v);
     }
     ++g.evaluated;
@@ -671,7 +681,7 @@ class Search {
       if (o == Objective::PeakDcPower)
         v = pick[0]->values[j];  // one group
       else
-        for (const auto& part : w.parts) v += additive(part, o);
+        v = additive(w.parts, o, P_);
       w.values.push_back(v);
     }
     return w;

@@ -14,6 +14,8 @@ const char* objectiveKey(Objective o) {
       return "price_EUR";
     case Objective::PeakDcPower:
       return "peak_dc_power_W";
+    case Objective::ShiftEnergy:
+      return "shift_energy_J";
   }
   return "";
 }
@@ -37,6 +39,8 @@ double objectiveValue(const CandidateEvaluation& c, Objective o) {
       return c.price_EUR;
     case Objective::PeakDcPower:
       return c.peak_dc_power_W;
+    case Objective::ShiftEnergy:
+      return c.shift_energy_J;
   }
   return 0;
 }

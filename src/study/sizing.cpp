@@ -11,9 +11,13 @@
 
 namespace hdmm::study {
 
-double batteryCapacity_Wh(const BatteryOptions& b, double e) {
+double shiftEnergy_J(const BatteryOptions& b, double e) {
   const double drawn = b.cycles_per_shift * e + b.auxiliary_power_W * b.shift_duration_s;
-  return drawn / (b.battery_efficiency * b.converter_efficiency * b.depth_of_discharge) / 3600.0;
+  return drawn / (b.battery_efficiency * b.converter_efficiency);
+}
+
+double batteryCapacity_Wh(const BatteryOptions& b, double e) {
+  return shiftEnergy_J(b, e) / b.depth_of_discharge / 3600.0;
 }
 
 double batteryCapacityPerKg_Wh(const BatteryOptions& b, double de) {

@@ -134,6 +134,43 @@ TEST(SelectCommand, Nsga2WritesItsFrontWithEveryEvaluationAccounted) {
   }
 }
 
+// The energy per shift at a payload mix, against `hdmm run` on the design: its sweep's energies at
+// the mix's payloads (0 and 200 kg, both on the grid) through the battery's formula, by hand.
+TEST(SelectCommand, ShiftEnergyAtAPayloadMixIsTheRunsEnergiesThroughTheBattery) {
+  TempDir dir;
+  const fs::path config = dir.path() / "study.yaml", out = dir.path() / "selection";
+  std::string text = shortSelection(
+      "  required_life_h: 1000\n  stroke: duty\n  objectives: [shift_energy_J, mass_kg]\n"
+      "  payload_mix: [{mass_kg: 0, share: 0.25}, {mass_kg: 200, share: 0.75}]\n");
+  replaceOnce(text, "auxiliary_power_W: 0", "auxiliary_power_W: 500");
+  writeFile(config, text);
+  const Result r =
+      runHdmm("select " + quoted(config.string()) + " --catalogue " + quoted(kCatalogue) +
+                  " --out " + quoted(out.string()) + " --no-figures",
+              dir.path());
+  ASSERT_EQ(r.exit_code, 0) << r.err << r.out;
+  EXPECT_NE(r.out.find("kWh/shift"), std::string::npos) << r.out;
+  const json s = readJson(out / "selection.json");
+  ASSERT_FALSE(s["designs"].empty());
+  const json& first = s["designs"][0];
+  const fs::path run_out = dir.path() / "run";
+  const Result run = runHdmm("run " + quoted((out / "design_001.yaml").string()) + " --out " +
+                                 quoted(run_out.string()) + " --no-figures",
+                             dir.path());
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const json summary = readJson(run_out / "summary.json");
+  double mix = 0;  // sum over the actuators of 0.25 E(0 kg) + 0.75 E(200 kg)
+  for (const json& point : summary["sweep"]) {
+    const double m = point["payload_kg"].get<double>();
+    ASSERT_TRUE(m == 0 || m == 200) << m;
+    for (const auto& [name, a] : point["actuators"].items())
+      mix += (m == 0 ? 0.25 : 0.75) * a["value"]["energy_J"].get<double>();
+  }
+  // (100 cycles x mix + 500 W x 28800 s) / (0.95 x 0.97), the battery section's numbers.
+  const double expected = (100 * mix + 500 * 28800.0) / (0.95 * 0.97);
+  EXPECT_LT(relative(first["shift_energy_J"].get<double>(), expected), 1e-12);
+}
+
 TEST(SelectCommand, NothingFeasibleExitsThreeNamingTheClosest) {
   TempDir dir;
   const fs::path config = dir.path() / "study.yaml", out = dir.path() / "selection";
@@ -161,6 +198,13 @@ TEST(SelectCommand, BadSelectionSectionsGetOneLineAndNoOutput) {
       {"  required_life_h: 100\n  objectives: [mass_kg, mass_kg]\n", "each objective once"},
       {"  required_life_h: 100\n  nsga2: {population: 30}\n", "a multiple of 4"},
       {"  required_life_h: 100\n  serach: nsga2\n", "search"},
+      {"  required_life_h: 100\n  payload_mix: [{mass_kg: 300, share: 1}]\n",
+       "selection.payload_mix[0].mass_kg: got '300', expected at most the checked payload"},
+      {"  required_life_h: 100\n  payload_mix: [{mass_kg: 0, share: 0.5}]\n",
+       "shares summing to 1 (they sum to 0.5)"},
+      {"  required_life_h: 100\n  payload_mix: [{mass_kg: 0, share: 0}]\n",
+       "selection.payload_mix[0].share: got '0'"},
+      {"  required_life_h: 100\n  payload_mix: [{mass_kg: 0, cycles: 3}]\n", "cycles"},
   };
   for (const auto& [section, expected] : cases) {
     SCOPED_TRACE(section);

@@ -490,7 +490,7 @@ TEST(PartChecks, StreamedChecksEqualAPlainLoopOnRandomDutiesOfAnyLength) {
     }
     const PartCheck& life = c.check(PartLimit::ScrewLife);
     EXPECT_FALSE(life.pass);
-    if (n > 1) EXPECT_EQ(life.first_failure_t_s, life_first);
+    EXPECT_EQ(life.first_failure_t_s, life_first);
     for (const auto& [limit, plain] : {std::pair{PartLimit::ScrewStaticLoad, static_load},
                                        std::pair{PartLimit::ScrewNutSpeed, nut}}) {
       const PartCheck& p = c.check(limit);

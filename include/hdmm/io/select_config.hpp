@@ -27,10 +27,15 @@ struct SelectionOptions {
   std::size_t population = 64, generations = 100;  // nsga2
   std::uint32_t seed = 1;
   bool continuous = false;  // nsga2: gear ratio, screw lead and motor scale as continuous too
+  // The payloads of a shift and their shares of its cycles, for the shift_energy_J objective;
+  // by default every cycle at the checked payload.
+  std::vector<selection::ShiftPayload> payload_mix;
 };
 
 // Raises ConfigError (file:line:col, key, value, expected) on a bad section; a config without
-// one is refused too: the required life has no default.
-SelectionOptions loadSelectionOptions(const std::string& config_file);
+// one is refused too: the required life has no default. `checked_payload_kg`, the payload the
+// checks are made at (the largest of the study's grid), bounds the payload mix: a cycle with a
+// heavier payload would go unchecked.
+SelectionOptions loadSelectionOptions(const std::string& config_file, double checked_payload_kg);
 
 }  // namespace hdmm::io

@@ -16,6 +16,11 @@
 
 namespace hdmm::selection {
 
+// One payload of a shift's mix: its mass and the share of the shift's cycles that carry it.
+struct ShiftPayload {
+  double mass_kg = 0, share = 1;
+};
+
 // Where one actuator's parts go, and what they do not set.
 struct ActuatorSlot {
   int actuator = -1;                    // in the model
@@ -42,6 +47,12 @@ struct SelectionProblem {
   std::vector<ActuatorSlot> slots;            // one per actuator, in model order
   double payload_kg = 0;                      // the worst of the range: its largest
   double required_life_h = 0;
+  // The payloads a shift carries, each with its share of the shift's cycles (shares sum to 1),
+  // and the battery that supplies them: when not empty, every candidate's energy per shift
+  // (CandidateEvaluation::shift_energy_J) at that mix. Empty: not evaluated (each payload costs one
+  // more pass of the chain per actuator).
+  std::vector<ShiftPayload> payload_mix;
+  study::BatteryOptions battery;
   emla::EvaluationOptions emla_options;
   study::MetricOptions metric_options;
   AssemblyOptions assembly;
@@ -78,6 +89,7 @@ struct ActuatorEvaluation {
   // The shortest retracted length the parts allow, in % of the mounts' l_0 (linear only).
   double fit_utilisation_percent = 0;
   study::MetricSummary<double> summary;
+  double mix_energy_J = 0;  // per cycle at the payload mix: sum_i share_i E_cycle(m_i); 0 if none
   study::ActuatorSizing sizing;  // motor and drive: peak current, thermal, speed, voltage
   GearheadCheck gearhead;
   ScrewCheck screw;
@@ -101,6 +113,10 @@ struct CandidateEvaluation {
   std::vector<ActuatorEvaluation> actuators;
   double energy_J = 0;         // per cycle at the battery, all actuators
   double peak_dc_power_W = 0;  // of the summed DC power of all actuators
+  // Drawn from the battery per shift at the payload mix (problem.payload_mix, 0 when empty):
+  //   E_shift = (n_cycles sum_a mix_energy_J_a + P_aux T_shift) / (eta_battery eta_converter),
+  // the energy that study/sizing.hpp's battery capacity then divides by the depth of discharge.
+  double shift_energy_J = 0;
   double mass_kg = 0, price_EUR = 0;
   bool feasible() const;
   // The highest utilisation of every check of every actuator, named "lift: screw L10 life";

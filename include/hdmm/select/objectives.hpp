@@ -9,12 +9,13 @@
 
 namespace hdmm::selection {
 
-enum class Objective { Energy, Mass, Price, PeakDcPower };
+enum class Objective { Energy, Mass, Price, PeakDcPower, ShiftEnergy };
 inline constexpr Objective kObjectives[] = {Objective::Energy, Objective::Mass, Objective::Price,
-                                            Objective::PeakDcPower};
+                                            Objective::PeakDcPower, Objective::ShiftEnergy};
 
 // "energy_J" (battery energy per cycle), "mass_kg" (of the EMLAs), "price_EUR",
-// "peak_dc_power_W" (of the summed DC power): the config's and the CSV's names.
+// "peak_dc_power_W" (of the summed DC power), "shift_energy_J" (drawn from the battery per shift
+// at the payload mix): the config's and the CSV's names.
 const char* objectiveKey(Objective o);
 // The objective of `key`; false when there is none of that name.
 bool objectiveFromKey(std::string_view key, Objective& out);

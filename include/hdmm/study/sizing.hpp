@@ -95,6 +95,9 @@ struct BatteryPoint {
   double capacity_Wh = 0, capacity_per_kg_Wh = 0;  // marginal, from the exact derivative
 };
 
+// The energy drawn from the cells per shift, (n_cycles E_cycle + P_aux T_shift) / (eta_battery
+// eta_converter), in J; the capacity is that over the depth of discharge, in Wh.
+double shiftEnergy_J(const BatteryOptions& b, double cycle_energy_J);
 double batteryCapacity_Wh(const BatteryOptions& b, double cycle_energy_J);
 double batteryCapacityPerKg_Wh(const BatteryOptions& b, double cycle_energy_per_kg);
 
