@@ -194,6 +194,13 @@ SingleActuatorEvaluation evaluateActuator(const SelectionProblem& P, std::size_t
     e.summary = run.summary;
     e.sizing = study::sizeActuator(e.emla, loads, a, m, study::asScalars(e.summary), P.emla_options,
                                    0, &run.peaks, false);
+    // The payload mix: the chain once more per payload other than the checked one.
+    for (const ShiftPayload& mix : P.payload_mix)
+      e.mix_energy_J +=
+          mix.share * (mix.mass_kg == m ? e.summary.energy_J
+                                        : study::runInSampleLanes(e.emla, loads, a, mix.mass_kg,
+                                                                  P.emla_options, P.metric_options)
+                                              .summary.energy_J);
   }
 
   // The binding as evaluateCandidate's: the first check of the highest utilisation, a

@@ -181,10 +181,12 @@ namespace {
 using Options = std::vector<std::size_t>;  // one option index per actuator of a set
 
 // A group's combination (or a whole design): its options, the additive objectives of each of
-// its actuators (energy, mass, price), its objective values, its binding.
+// its actuators (energy, mass, price, energy at the payload mix), its objective values, its
+// binding.
+using AdditiveParts = std::array<double, 4>;
 struct Point {
   Options opt;
-  std::vector<std::array<double, 3>> parts;
+  std::vector<AdditiveParts> parts;
   std::vector<double> values;
 };
 
@@ -211,8 +213,17 @@ void insertRanked(std::vector<Point>& ranked, const Point& p, std::size_t keep) 
   if (ranked.size() > keep) ranked.pop_back();
 }
 
-double additive(const std::array<double, 3>& parts, Objective o) {
-  return o == Objective::Energy ? parts[0] : o == Objective::Mass ? parts[1] : parts[2];
+// An objective that sums over the actuators, from their parts summed in actuator order as
+// evaluateCandidate sums them (the energy per shift is affine in the mix energies' sum).
+std::size_t partIndex(Objective o) {
+  return o == Objective::Energy ? 0 : o == Objective::Mass ? 1 : o == Objective::Price ? 2 : 3;
+}
+
+double additive(const std::vector<AdditiveParts>& parts, Objective o, const SelectionProblem& P) {
+  const std::size_t i = partIndex(o);
+  double v = 0;
+  for (const AdditiveParts& part : parts) v += part[i];
+  return o == Objective::ShiftEnergy ? study::shiftEnergy_J(P.battery, v) : v;
 }
 
 class Search {
@@ -374,14 +385,14 @@ class Search {
     Point p;
     p.opt = opt;
     for (const ActuatorEvaluation& e : c.actuators)
-      p.parts.push_back({e.summary.energy_J, e.mass_kg, e.price_EUR});
+      p.parts.push_back({e.summary.energy_J, e.mass_kg, e.price_EUR, e.mix_energy_J});
     // Sums in actuator order, as evaluateCandidate's (the whole machine's are then equal).
     for (const Objective o : o_.objectives) {
       double v = 0;
       if (o == Objective::PeakDcPower)
         v = c.peak_dc_power_W;  // only when the group is the whole machine
       else
-        for (const auto& part : p.parts) v += additive(part, o);
+        v = additive(p.parts, o, P_);
       p.values.push_back(v);
     }
     ++g.evaluated;
@@ -543,14 +554,14 @@ class Search {
     std::vector<std::size_t> rep;                   // an option of s per class (its first)
     std::vector<std::vector<std::size_t>> members;  // per class: indices into `all[s]` that passed
     std::vector<std::vector<InertialParameters>> pi;  // per class: s's bodies, the rest zero
-    std::vector<std::array<double, 3>> parts;         // per index of all[s]: its objectives alone
+    std::vector<AdditiveParts> parts;                 // per index of all[s]: its objectives alone
     std::vector<double> u;                            // per index of all[s]: its utilisation alone
     std::vector<std::size_t> opt;                     // per index of all[s]: the option
   };
 
   // The options of s that passed alone, in classes of equal parameters in r's columns.
   BodyClasses bodyClasses(int r, int s, const std::vector<Candidate>& options,
-                          const std::vector<std::array<double, 3>>& parts) const {
+                          const std::vector<AdditiveParts>& parts) const {
     BodyClasses out;
     const ActuatorSlot& slot = P_.slots[static_cast<std::size_t>(s)];
     const BodyRegressor::Columns& cols =
@@ -559,7 +570,7 @@ class Search {
     std::map<std::vector<std::uint64_t>, std::size_t> index;
     std::vector<InertialParameters> pi(P_.regressor.bodies.size(), InertialParameters::Zero());
     for (std::size_t j = 0; j < options.size(); ++j) {
-      out.parts.push_back(j < parts.size() ? parts[j] : std::array<double, 3>{});
+      out.parts.push_back(j < parts.size() ? parts[j] : AdditiveParts{});
       out.u.push_back(options[j].bound);
       out.opt.push_back(options[j].opt);
       if (!options[j].first) continue;
@@ -590,10 +601,12 @@ class Search {
   // y - x > ulp(max(|x|, |y|)) (at most 2^-52 (max(|f|, |q|) + other)), fl(x) < fl(y); rounding
   // is monotone, so x <= y gives fl(x) <= fl(y). (An energy may be negative: hence |q|.)
   static bool dominatesWithMargin(const std::vector<double>& q, const std::vector<double>& f,
-                                  const std::vector<double>& other) {
+                                  const std::vector<double>& other,
+                                  const std::vector<char>& strict) {
     bool better = false;
     for (std::size_t j = 0; j < q.size(); ++j) {
       if (q[j] > f[j]) return false;
+      if (!strict[j]) continue;
       const double margin = (std::max(std::abs(f[j]), std::abs(q[j])) + other[j]) * 0x1p-50;
       if (f[j] - q[j] > margin) better = true;
     }
@@ -602,18 +615,20 @@ class Search {
 
   // Indices of `values` not dominated with margin by another of them.
   static std::vector<std::size_t> marginFront(const std::vector<std::vector<double>>& values,
-                                              const std::vector<double>& other) {
+                                              const std::vector<double>& other,
+                                              const std::vector<char>& strict) {
     std::vector<std::size_t> front;
     for (std::size_t i = 0; i < values.size(); ++i) {
       bool dominated = false;
       for (const std::size_t f : front)
-        if (dominatesWithMargin(values[f], values[i], other)) {
+        if (dominatesWithMargin(values[f], values[i], other, strict)) {
           dominated = true;
           break;
         }
       if (dominated) continue;
-      std::erase_if(
-          front, [&](std::size_t f) { return dominatesWithMargin(values[i], values[f], other); });
+      std::erase_if(front, [&](std::size_t f) {
+        return dominatesWithMargin(values[i], values[f], other, strict);
+      });
       front.push_back(i);
     }
     std::sort(front.begin(), front.end());
@@ -631,7 +646,7 @@ class Search {
     struct Result {
       bool pass = false, complete = true;
       double u = 0;  // a lower bound of the binding's when not complete
-      std::array<double, 3> parts{};
+      AdditiveParts parts{};
       std::string binding;
     };
     std::vector<Result> results(nb * nl);  // [class][option of r]
@@ -646,7 +661,8 @@ class Search {
       out.pass = e.evaluation.pass();
       out.complete = e.complete;
       out.u = e.binding_utilisation_percent;
-      out.parts = {e.evaluation.summary.energy_J, e.evaluation.mass_kg, e.evaluation.price_EUR};
+      out.parts = {e.evaluation.summary.energy_J, e.evaluation.mass_kg, e.evaluation.price_EUR,
+                   e.evaluation.mix_energy_J};
       out.binding = e.binding;
     };
     // f(worker, j) for j in [0, n), in chunks dealt out on demand (the costs are uneven).
@@ -708,24 +724,26 @@ class Search {
     }
     g.evaluated += nb * nl;
     const std::size_t no = o_.objectives.size();
-    const auto values = [&](const std::array<double, 3>& parts) {
+    // A part's entry of each objective: the energy per shift is increasing in the mix energy's
+    // sum, so compared by it (no worse only: its rounding could make a strict order a tie).
+    const auto values = [&](const AdditiveParts& parts) {
       std::vector<double> v(no);
-      for (std::size_t j = 0; j < no; ++j) v[j] = additive(parts, o_.objectives[j]);
+      for (std::size_t j = 0; j < no; ++j) v[j] = parts[partIndex(o_.objectives[j])];
       return v;
     };
+    std::vector<char> strict(no);
+    for (std::size_t j = 0; j < no; ++j) strict[j] = o_.objectives[j] != Objective::ShiftEnergy;
     Point p;
     p.opt.assign(2, 0);
     p.parts.assign(2, {});
     p.values.assign(no, 0);
-    const auto set = [&](std::size_t l, const std::array<double, 3>& lp, std::size_t t) {
+    const auto set = [&](std::size_t l, const AdditiveParts& lp, std::size_t t) {
       p.opt[r] = lr[l];
       p.opt[s] = classes.opt[t];
       p.parts[r] = lp;
       p.parts[s] = classes.parts[t];
       // Sums in actuator order, as evaluate's.
-      for (std::size_t j = 0; j < no; ++j)
-        p.values[j] =
-            additive(p.parts[0], o_.objectives[j]) + additive(p.parts[1], o_.objectives[j]);
+      for (std::size_t j = 0; j < no; ++j) p.values[j] = additive(p.parts, o_.objectives[j], P_);
     };
     for (std::size_t b = 0; b < nb; ++b) {
       const std::vector<std::size_t>& ts = classes.members[b];  // indices into all[s]
@@ -776,7 +794,8 @@ class Search {
         vs.push_back(values(classes.parts[t]));
         for (std::size_t j = 0; j < no; ++j) max_s[j] = std::max(max_s[j], std::abs(vs.back()[j]));
       }
-      const std::vector<std::size_t> fr = marginFront(vr, max_s), fs = marginFront(vs, max_r);
+      const std::vector<std::size_t> fr = marginFront(vr, max_s, strict),
+                                     fs = marginFront(vs, max_r, strict);
       for (const std::size_t i : fr)
         for (const std::size_t t : fs) {
           set(feasible[i], results[b * nl + feasible[i]].parts, ts[t]);
@@ -794,7 +813,7 @@ class Search {
     std::vector<std::vector<std::size_t>> lists(k);
     std::vector<std::vector<Candidate>> all(k);
     // Of a self-contained member, its options' additive objectives alone (in `options` order).
-    std::vector<std::vector<std::array<double, 3>>> alone_parts(k);
+    std::vector<std::vector<AdditiveParts>> alone_parts(k);
     const int source = bodySource(members);
     BodyClasses classes;
     for (std::size_t m = 0; m < k; ++m) {
@@ -812,7 +831,7 @@ class Search {
           for (std::uint64_t j = begin; j < end; ++j) {
             const CandidateEvaluation c = evaluateOn(w, alone, {options[j]});
             const ActuatorEvaluation& e = c.actuators.front();
-            alone_parts[m][j] = {e.summary.energy_J, e.mass_kg, e.price_EUR};
+            alone_parts[m][j] = {e.summary.energy_J, e.mass_kg, e.price_EUR, e.mix_energy_J};
             all[m][j].bound = c.binding_utilisation_percent;
             all[m][j].first = c.feasible();
             if (c.feasible())
@@ -958,7 +977,7 @@ class Search {
       if (o == Objective::PeakDcPower)
         v = pick[0]->values[j];  // one group
       else
-        for (const auto& part : w.parts) v += additive(part, o);
+        v = additive(w.parts, o, P_);
       w.values.push_back(v);
     }
     return w;

@@ -41,6 +41,7 @@ std::vector<EmlaParts> partsOf(const Catalogue& c, const std::vector<PartChoice>
 void expectSame(const ActuatorEvaluation& a, const ActuatorEvaluation& b) {
   EXPECT_EQ(a.summary.energy_J, b.summary.energy_J);
   EXPECT_EQ(a.summary.rms_force_N, b.summary.rms_force_N);
+  EXPECT_EQ(a.mix_energy_J, b.mix_energy_J);
   EXPECT_EQ(a.mass_kg, b.mass_kg);
   EXPECT_EQ(a.price_EUR, b.price_EUR);
   EXPECT_EQ(a.pass(), b.pass());
@@ -58,25 +59,28 @@ TEST(ActuatorEvaluation, EqualsTheFullEvaluationToTheBit) {
   const std::vector<std::vector<PartChoice>> designs = {{{0, 0, 0}, {1, 0, 0}, {2, 1, 1}},
                                                         {{2, 2, 2}, {0, 1, 2}, {1, 0, 1}}};
   ActuatorWorkspace w;
-  for (const auto& design : designs) {
-    const std::vector<EmlaParts> parts = partsOf(cat, design);
-    const CandidateEvaluation full = evaluateCandidate(problem(), parts);
-    std::vector<InertialParameters> pi(problem().regressor.bodies.size(),
-                                       InertialParameters::Zero());
-    for (std::size_t a = 0; a < parts.size(); ++a) setSlotParameters(problem(), a, parts[a], pi);
-    double binding_u = 0;
-    for (std::size_t a = 0; a < parts.size(); ++a) {
-      SCOPED_TRACE(a);
-      const SingleActuatorEvaluation one = evaluateActuator(problem(), a, parts[a], pi, w);
-      expectSame(one.evaluation, full.actuators[a]);
-      binding_u = std::max(binding_u, one.binding_utilisation_percent);
-      if (one.binding_utilisation_percent == full.binding_utilisation_percent) {
-        EXPECT_EQ(one.binding, full.binding);
+  SelectionProblem mixed = problem();  // and with a payload mix: a chain per payload
+  mixed.payload_mix = {{30.0, 0.5}, {150.0, 0.5}};
+  for (const SelectionProblem* P : {&problem(), static_cast<const SelectionProblem*>(&mixed)})
+    for (const auto& design : designs) {
+      const std::vector<EmlaParts> parts = partsOf(cat, design);
+      const CandidateEvaluation full = evaluateCandidate(*P, parts);
+      std::vector<InertialParameters> pi(problem().regressor.bodies.size(),
+                                         InertialParameters::Zero());
+      for (std::size_t a = 0; a < parts.size(); ++a) setSlotParameters(problem(), a, parts[a], pi);
+      double binding_u = 0;
+      for (std::size_t a = 0; a < parts.size(); ++a) {
+        SCOPED_TRACE(a);
+        const SingleActuatorEvaluation one = evaluateActuator(*P, a, parts[a], pi, w);
+        expectSame(one.evaluation, full.actuators[a]);
+        binding_u = std::max(binding_u, one.binding_utilisation_percent);
+        if (one.binding_utilisation_percent == full.binding_utilisation_percent) {
+          EXPECT_EQ(one.binding, full.binding);
+        }
       }
+      // The machine's binding is the highest of its actuators'.
+      EXPECT_EQ(binding_u, full.binding_utilisation_percent);
     }
-    // The machine's binding is the highest of its actuators'.
-    EXPECT_EQ(binding_u, full.binding_utilisation_percent);
-  }
 }
 
 TEST(ActuatorEvaluation, TheLiftSeesOnlyTheTiltsBodies) {

@@ -365,11 +365,9 @@ TEST(ExhaustiveSearch, FixedPointReachesTheBruteForceFront) {
   EXPECT_LT(relative(e.ranked[0].objectives[0], best->values[0]), 1e-12);
 }
 
-// The EMLAs sized for the duty's strokes, on a catalogue where tilt options share their bodies
-// (a gearhead of another ratio and a screw of another lead, sizes and masses the same): the lift
-// and tilt pairs reduced by the tilt's distinct bodies give the brute force's front, ranking and
-// feasible count, and the joint enumeration's closest.
-TEST(ExhaustiveSearch, ReductionByBodiesEqualsTheBruteForceAtDutyStrokes) {
+// The catalogue of the reduction's tests: the small one with a gearhead of another ratio and a
+// screw of another lead (sizes and masses the same), so that tilt options share their bodies.
+Catalogue sharedBodiesCatalogue() {
   Catalogue cat = small();
   cat.gearheads.push_back(cat.gearheads[0]);
   cat.gearheads.back().gear.ratio *= 1.1;
@@ -377,11 +375,47 @@ TEST(ExhaustiveSearch, ReductionByBodiesEqualsTheBruteForceAtDutyStrokes) {
   cat.screws.push_back(cat.screws[0]);
   cat.screws.back().lead_m *= 1.2;
   cat.screws.back().id += "-l";
-  // The lift and the tilt only (the first two slots): the telescope, a group of its own, would
-  // multiply the brute force by its 45 options.
+  return cat;
+}
+
+// The lift and the tilt only (the first two slots) at the duty's strokes: the telescope, a
+// group of its own, would multiply the brute force by its 45 options.
+SelectionProblem liftAndTiltAtDutyStrokes() {
   SelectionProblem p = problem();
   sizeForDutyStrokes(p);
   p.slots.resize(2);
+  return p;
+}
+
+// The energy per shift at a payload mix (a chain per payload, summed over the actuators, then
+// the battery's affine map): the reduction compares the parts' mix energies, and its front is
+// still the brute force's.
+TEST(ExhaustiveSearch, ReductionByBodiesWithTheShiftEnergy) {
+  const Catalogue cat = sharedBodiesCatalogue();
+  SelectionProblem p = liftAndTiltAtDutyStrokes();
+  p.payload_mix = {{40.0, 0.25}, {100.0, 0.75}};
+  const std::vector<Brute> designs = bruteForce(p, cat, screenedOptions(p, cat));
+  for (const std::vector<Objective>& objectives :
+       {std::vector<Objective>{Objective::ShiftEnergy, Objective::Mass},
+        std::vector<Objective>{Objective::ShiftEnergy, Objective::Price, Objective::Energy}}) {
+    ExhaustiveOptions o;
+    o.objectives = objectives;
+    const ExhaustiveResult r = exhaustiveSearch(p, cat, o);
+    ASSERT_EQ(r.groups.size(), 1u);
+    EXPECT_TRUE(r.groups[0].reduced);
+    const auto expected = frontOf(designs, objectives);
+    ASSERT_GT(expected.size(), 1u);
+    expectSameFront(r.front, expected, objectives);
+  }
+}
+
+// The EMLAs sized for the duty's strokes, on a catalogue where tilt options share their bodies
+// (a gearhead of another ratio and a screw of another lead, sizes and masses the same): the lift
+// and tilt pairs reduced by the tilt's distinct bodies give the brute force's front, ranking and
+// feasible count, and the joint enumeration's closest.
+TEST(ExhaustiveSearch, ReductionByBodiesEqualsTheBruteForceAtDutyStrokes) {
+  const Catalogue cat = sharedBodiesCatalogue();
+  const SelectionProblem p = liftAndTiltAtDutyStrokes();
   const auto kept = screenedOptions(p, cat);
   const std::vector<Brute> designs = bruteForce(p, cat, kept);
   const auto expected = frontOf(designs, kThree);
