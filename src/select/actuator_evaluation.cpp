@@ -20,6 +20,24 @@ void setSlotParameters(const SelectionProblem& P, std::size_t slot, const EmlaPa
   pi.at(static_cast<std::size_t>(s.rod_body)) = toParameters(b.rod);
 }
 
+void setSlotParameters(const SelectionProblem& P, std::size_t slot, const ActuatorEvaluation& e,
+                       std::vector<InertialParameters>& pi) {
+  const ActuatorSlot& s = P.slots.at(slot);
+  if (s.barrel_body < 0) return;
+  pi.at(static_cast<std::size_t>(s.barrel_body)) = toParameters(e.bodies.barrel);
+  pi.at(static_cast<std::size_t>(s.rod_body)) = toParameters(e.bodies.rod);
+}
+
+void considerBinding(const std::string& actuator, const char* check, double utilisation,
+                     std::string& binding, double& binding_utilisation) {
+  const double u =
+      std::isfinite(utilisation) ? utilisation : std::numeric_limits<double>::infinity();
+  if (binding.empty() || u > binding_utilisation) {
+    binding = actuator + ": " + check;
+    binding_utilisation = u;
+  }
+}
+
 namespace {
 
 bool ownBody(const ActuatorSlot& slot, int body) {
@@ -35,6 +53,57 @@ ScrewMounting slotMounting(const ActuatorSlot& slot, const ScrewEntry& screw) {
 }
 
 }  // namespace
+
+ActuatorEvaluation partsOnSlot(const SelectionProblem& P, std::size_t i, const EmlaParts& parts) {
+  const ActuatorSlot& slot = P.slots.at(i);
+  ActuatorEvaluation e;
+  e.parts = parts;
+  e.bodies = slotBodies(slot, partsGeometry(e.parts));
+  e.fits = e.bodies.rod_tube_length_m >= e.bodies.travel_m;
+  e.linear = slot.barrel_body >= 0;
+  if (e.linear)  // the shortest retracted length the parts allow, of l_0
+    e.fit_utilisation_percent =
+        100 * e.bodies.min_pin_length_m / (slot.pin_length_at_zero_m + slot.stroke_origin_m);
+  e.emla = assembleEmla(slot.base, e.parts, e.bodies, slot.body, P.assembly);
+  e.mass_kg = emlaMass_kg(e.parts, e.bodies);
+  e.price_EUR = emlaPrice_EUR(e.parts, e.bodies);
+  return e;
+}
+
+void checkLoads(const SelectionProblem& P, std::size_t i, const study::AffineLoads& loads,
+                std::vector<double>& force, ActuatorEvaluation& e) {
+  const ActuatorSlot& slot = P.slots.at(i);
+  const auto a = static_cast<std::size_t>(slot.actuator);
+  const double m = P.payload_kg;
+  const std::size_t n = loads.samples();
+  force.resize(n);
+  for (std::size_t k = 0; k < n; ++k) force[k] = loads.f0_N[a][k] + m * loads.f1_N_kg[a][k];
+  const ScrewDuty duty{force, loads.speed_m_s[a], P.stroke_m[a], loads.dt_s, 0};
+  const ScrewLimits screw = screwLimits(*e.parts.screw);
+  e.screw = checkScrew(screw, slotMounting(slot, *e.parts.screw), duty, P.required_life_h);
+  e.gearhead = checkGearhead(gearheadLimits(*e.parts.gearhead), screw, duty);
+}
+
+void runChain(const SelectionProblem& P, std::size_t i, const study::AffineLoads& loads,
+              ActuatorEvaluation& e, std::vector<double>* dc_power_sum_W) {
+  const auto a = static_cast<std::size_t>(P.slots.at(i).actuator);
+  const double m = P.payload_kg;
+  // One pass of the chain, eight samples at a time: the metrics, the drive's peaks and the
+  // summed DC power.
+  const study::SampleLanesRun run = study::runInSampleLanes(e.emla, loads, a, m, P.emla_options,
+                                                            P.metric_options, dc_power_sum_W);
+  e.summary = run.summary;
+  e.sizing = study::sizeActuator(e.emla, loads, a, m, study::asScalars(e.summary), P.emla_options,
+                                 0, &run.peaks, false);
+  // The payload mix: the chain once more per payload other than the checked one.
+  e.mix_energy_J = 0;
+  for (const ShiftPayload& mix : P.payload_mix)
+    e.mix_energy_J +=
+        mix.share * (mix.mass_kg == m ? e.summary.energy_J
+                                      : study::runInSampleLanes(e.emla, loads, a, mix.mass_kg,
+                                                                P.emla_options, P.metric_options)
+                                            .summary.energy_J);
+}
 
 OtherBodiesRange otherBodiesRange(const SelectionProblem& P, std::size_t i,
                                   const std::vector<std::vector<InertialParameters>>& sets) {
@@ -111,12 +180,8 @@ LoadCheckBound loadCheckBound(const SelectionProblem& P, std::size_t i, const Em
   out.pass = out.screw.pass() && out.gearhead.pass();
   const std::string& name = slot.base.name;
   const auto consider = [&](const PartCheck& p) {
-    const double u = std::isfinite(p.utilisation_percent) ? p.utilisation_percent
-                                                          : std::numeric_limits<double>::infinity();
-    if (out.binding.empty() || u > out.binding_utilisation_percent) {
-      out.binding = name + ": " + partLimitName(p.limit);
-      out.binding_utilisation_percent = u;
-    }
+    considerBinding(name, partLimitName(p.limit), p.utilisation_percent, out.binding,
+                    out.binding_utilisation_percent);
   };
   for (const PartCheck& p : out.gearhead.checks) consider(p);
   for (const PartCheck& p : out.screw.checks) consider(p);
@@ -139,22 +204,9 @@ SingleActuatorEvaluation evaluateActuator(const SelectionProblem& P, std::size_t
   const ActuatorSlot& slot = P.slots[i];
   SingleActuatorEvaluation out;
   ActuatorEvaluation& e = out.evaluation;
-  // As evaluateCandidate, step for step, so that the numbers are its own.
-  e.parts = parts;
-  e.bodies = slotBodies(slot, partsGeometry(e.parts));
-  e.fits = e.bodies.rod_tube_length_m >= e.bodies.travel_m;
-  e.linear = slot.barrel_body >= 0;
-  if (e.linear)
-    e.fit_utilisation_percent =
-        100 * e.bodies.min_pin_length_m / (slot.pin_length_at_zero_m + slot.stroke_origin_m);
+  e = partsOnSlot(P, i, parts);
   w.pi = pi;
-  if (e.linear) {
-    w.pi[static_cast<std::size_t>(slot.barrel_body)] = toParameters(e.bodies.barrel);
-    w.pi[static_cast<std::size_t>(slot.rod_body)] = toParameters(e.bodies.rod);
-  }
-  e.emla = assembleEmla(slot.base, e.parts, e.bodies, slot.body, P.assembly);
-  e.mass_kg = emlaMass_kg(e.parts, e.bodies);
-  e.price_EUR = emlaPrice_EUR(e.parts, e.bodies);
+  setSlotParameters(P, i, e, w.pi);
 
   // loadsWithBodies for this actuator alone: f0 = base + Y p over its columns, and its rates.
   const auto a = static_cast<std::size_t>(slot.actuator);
@@ -174,37 +226,17 @@ SingleActuatorEvaluation evaluateActuator(const SelectionProblem& P, std::size_t
     f.noalias() += c.Y * w.p;
   }
 
-  // The part checks read the force, speed and stroke only.
-  const double m = P.payload_kg, dt = loads.dt_s;
-  const std::size_t n = loads.samples();
-  w.force_N.resize(n);
-  for (std::size_t k = 0; k < n; ++k) w.force_N[k] = loads.f0_N[a][k] + m * loads.f1_N_kg[a][k];
-  const ScrewDuty duty{w.force_N, loads.speed_m_s[a], P.stroke_m[a], dt, 0};
-  const ScrewLimits screw = screwLimits(*e.parts.screw);
-  e.screw = checkScrew(screw, slotMounting(slot, *e.parts.screw), duty, P.required_life_h);
-  e.gearhead = checkGearhead(gearheadLimits(*e.parts.gearhead), screw, duty);
+  // The part checks read the force, speed and stroke only: first, so that a failure can stop.
+  checkLoads(P, i, loads, w.force_N, e);
   out.complete = !(stop_on_load_failure && !(e.fits && e.gearhead.pass() && e.screw.pass()));
   if (out.complete) {
     if (!c.source.empty()) {
       emla::sampledRate(loads.f0_N[a], loads.dt_s, loads.f0_rate_N_s[a]);
       emla::sampledRate(loads.f0_rate_N_s[a], loads.dt_s, loads.f0_rate2_N_s2[a]);
     }
-    const study::SampleLanesRun run =
-        study::runInSampleLanes(e.emla, loads, a, m, P.emla_options, P.metric_options, nullptr);
-    e.summary = run.summary;
-    e.sizing = study::sizeActuator(e.emla, loads, a, m, study::asScalars(e.summary), P.emla_options,
-                                   0, &run.peaks, false);
-    // The payload mix: the chain once more per payload other than the checked one.
-    for (const ShiftPayload& mix : P.payload_mix)
-      e.mix_energy_J +=
-          mix.share * (mix.mass_kg == m ? e.summary.energy_J
-                                        : study::runInSampleLanes(e.emla, loads, a, mix.mass_kg,
-                                                                  P.emla_options, P.metric_options)
-                                              .summary.energy_J);
+    runChain(P, i, loads, e, nullptr);
   }
 
-  // The binding as evaluateCandidate's: the first check of the highest utilisation, a
-  // non-finite one counted as infinite.
   for (const CheckValue& check : checksOf(e)) {
     // Without the chain, the sizing's four are not computed.
     if (!out.complete &&
@@ -212,13 +244,8 @@ SingleActuatorEvaluation evaluateActuator(const SelectionProblem& P, std::size_t
           return std::string_view(check.name) == study::limitName(l);
         }))
       continue;
-    const double u = std::isfinite(check.utilisation_percent)
-                         ? check.utilisation_percent
-                         : std::numeric_limits<double>::infinity();
-    if (out.binding.empty() || u > out.binding_utilisation_percent) {
-      out.binding = e.emla.name + ": " + check.name;
-      out.binding_utilisation_percent = u;
-    }
+    considerBinding(e.emla.name, check.name, check.utilisation_percent, out.binding,
+                    out.binding_utilisation_percent);
   }
   return out;
 }

@@ -6,6 +6,7 @@
 #include <limits>
 #include <stdexcept>
 
+#include "hdmm/select/actuator_evaluation.hpp"
 #include "hdmm/study/geometry_check.hpp"
 #include "hdmm/study/sample_lanes.hpp"
 
@@ -122,16 +123,6 @@ Workspace& workspace(const SelectionProblem& P) {
   return w;
 }
 
-void consider(CandidateEvaluation& c, const std::string& actuator, const char* name,
-              double utilisation) {
-  const double u =
-      std::isfinite(utilisation) ? utilisation : std::numeric_limits<double>::infinity();
-  if (c.binding.empty() || u > c.binding_utilisation_percent) {
-    c.binding = actuator + ": " + name;
-    c.binding_utilisation_percent = u;
-  }
-}
-
 }  // namespace
 
 CandidateEvaluation evaluateCandidate(const SelectionProblem& P, const Catalogue& cat,
@@ -156,66 +147,23 @@ CandidateEvaluation evaluateCandidate(const SelectionProblem& P,
   Workspace& w = workspace(P);
   w.pi.assign(P.regressor.bodies.size(), InertialParameters::Zero());
   for (std::size_t i = 0; i < P.slots.size(); ++i) {
-    const ActuatorSlot& slot = P.slots[i];
-    ActuatorEvaluation e;
-    e.parts = parts[i];
-    e.bodies = slotBodies(slot, partsGeometry(e.parts));
-    e.fits = e.bodies.rod_tube_length_m >= e.bodies.travel_m;
-    e.linear = slot.barrel_body >= 0;
-    if (e.linear)  // the shortest retracted length the parts allow, of l_0
-      e.fit_utilisation_percent =
-          100 * e.bodies.min_pin_length_m / (slot.pin_length_at_zero_m + slot.stroke_origin_m);
-    if (slot.barrel_body >= 0) {
-      w.pi[static_cast<std::size_t>(slot.barrel_body)] = toParameters(e.bodies.barrel);
-      w.pi[static_cast<std::size_t>(slot.rod_body)] = toParameters(e.bodies.rod);
-    }
-    e.emla = assembleEmla(slot.base, e.parts, e.bodies, slot.body, P.assembly);
-    e.mass_kg = emlaMass_kg(e.parts, e.bodies);
-    e.price_EUR = emlaPrice_EUR(e.parts, e.bodies);
-    c.actuators.push_back(std::move(e));
+    c.actuators.push_back(partsOnSlot(P, i, parts[i]));
+    setSlotParameters(P, i, c.actuators.back(), w.pi);
   }
-  const study::AffineLoads& loads = w.loads;
   loadsWithBodies(P.regressor, w.pi, w.loads);
-  const double m = P.payload_kg, dt = loads.dt_s;
-  const std::size_t n = loads.samples();
-  w.dc_power_W.assign(n, 0.0);
-  w.force_N.resize(n);
+  w.dc_power_W.assign(w.loads.samples(), 0.0);
   double mix_energy_J = 0;
   for (std::size_t i = 0; i < P.slots.size(); ++i) {
-    const ActuatorSlot& slot = P.slots[i];
     ActuatorEvaluation& e = c.actuators[i];
-    const auto a = static_cast<std::size_t>(slot.actuator);
-    // One pass of the chain, eight samples at a time: the metrics, the drive's peaks and the
-    // summed DC power.
-    const study::SampleLanesRun run = study::runInSampleLanes(e.emla, loads, a, m, P.emla_options,
-                                                              P.metric_options, &w.dc_power_W);
-    e.summary = run.summary;
-    e.sizing = study::sizeActuator(e.emla, loads, a, m, study::asScalars(e.summary), P.emla_options,
-                                   0, &run.peaks, false);
-
-    for (std::size_t k = 0; k < n; ++k) w.force_N[k] = loads.f0_N[a][k] + m * loads.f1_N_kg[a][k];
-    const ScrewDuty duty{w.force_N, loads.speed_m_s[a], P.stroke_m[a], dt, 0};
-    ScrewMounting mounting = slot.mounting;
-    // The nut's length at the origin, growing with the stroke from there.
-    mounting.unsupported_length_at_zero_stroke_m =
-        e.parts.screw->nut_length_m - slot.stroke_origin_m * mounting.unsupported_length_per_stroke;
-    const ScrewLimits screw = screwLimits(*e.parts.screw);
-    e.screw = checkScrew(screw, mounting, duty, P.required_life_h);
-    e.gearhead = checkGearhead(gearheadLimits(*e.parts.gearhead), screw, duty);
-
-    // The payload mix: the chain once more per payload other than the checked one.
-    for (const ShiftPayload& mix : P.payload_mix)
-      e.mix_energy_J +=
-          mix.share * (mix.mass_kg == m ? e.summary.energy_J
-                                        : study::runInSampleLanes(e.emla, loads, a, mix.mass_kg,
-                                                                  P.emla_options, P.metric_options)
-                                              .summary.energy_J);
+    runChain(P, i, w.loads, e, &w.dc_power_W);
+    checkLoads(P, i, w.loads, w.force_N, e);
     mix_energy_J += e.mix_energy_J;
     c.energy_J += e.summary.energy_J;
     c.mass_kg += e.mass_kg;
     c.price_EUR += e.price_EUR;
     for (const CheckValue& check : checksOf(e))
-      consider(c, e.emla.name, check.name, check.utilisation_percent);
+      considerBinding(e.emla.name, check.name, check.utilisation_percent, c.binding,
+                      c.binding_utilisation_percent);
   }
   for (const double p : w.dc_power_W) c.peak_dc_power_W = std::max(c.peak_dc_power_W, p);
   if (!P.payload_mix.empty()) c.shift_energy_J = study::shiftEnergy_J(P.battery, mix_energy_J);

@@ -76,4 +76,25 @@ LoadCheckBound loadCheckBound(const SelectionProblem& problem, std::size_t slot,
 void setSlotParameters(const SelectionProblem& problem, std::size_t slot, const EmlaParts& parts,
                        std::vector<InertialParameters>& pi);
 
+// The steps of one actuator's evaluation, shared by evaluateCandidate and evaluateActuator so
+// that the two give the same numbers by construction.
+//   partsOnSlot: the parts' bodies, their fit, the EMLA assembled, its mass and price;
+//   checkLoads:  the gearhead's and the screw's checks on the force f0 + m f1 of `loads`
+//                (force_buffer: the force series, reused);
+//   runChain:    the EMLA chain at the problem's payload (summary, sizing) and at the payload
+//                mix's (mix_energy_J); dc_power_sum_W, when not null, gets its DC power added.
+ActuatorEvaluation partsOnSlot(const SelectionProblem& problem, std::size_t slot,
+                               const EmlaParts& parts);
+// The slot's barrel and rod bodies of `e` into pi (nothing for a direct actuator).
+void setSlotParameters(const SelectionProblem& problem, std::size_t slot,
+                       const ActuatorEvaluation& e, std::vector<InertialParameters>& pi);
+void checkLoads(const SelectionProblem& problem, std::size_t slot, const study::AffineLoads& loads,
+                std::vector<double>& force_buffer, ActuatorEvaluation& e);
+void runChain(const SelectionProblem& problem, std::size_t slot, const study::AffineLoads& loads,
+              ActuatorEvaluation& e, std::vector<double>* dc_power_sum_W);
+// Keeps the first check of the highest utilisation, a non-finite one counted as infinite, named
+// "<actuator>: <check>".
+void considerBinding(const std::string& actuator, const char* check, double utilisation_percent,
+                     std::string& binding, double& binding_utilisation_percent);
+
 }  // namespace hdmm::selection
