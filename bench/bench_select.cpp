@@ -4,8 +4,8 @@
 // design (inverse dynamics at every sample for a model holding the candidate's bodies, then the
 // EMLA chain on stored series), for the ratio. Issue 13's goal: <= 2 ms per candidate and >= 50x
 // below the direct route. NSGA-II over the sample catalogue (population 64, 100 generations, on
-// pagmo's threads; 10 generations beside it: the peak heap grows with the population and the
-// bounded cache, not with the designs evaluated).
+// pagmo's threads, at the duty's strokes as configs/xs031.yaml; 10 generations beside it: the peak
+// heap grows with the population and the bounded cache, not with the designs evaluated).
 #include <benchmark/benchmark.h>
 
 #include <chrono>
@@ -153,12 +153,21 @@ BENCHMARK(BM_ExhaustiveSample)->Unit(benchmark::kSecond)->Iterations(1);
 // after screening, the tilt's options that pass alone and their distinct bodies, the lift
 // evaluations (one per lift option and tilt body), the evaluations in all, the feasible designs
 // and the front; cpu_s is the process's CPU time (both threads), the real time the benchmark's.
+// The reference problem as configs/xs031.yaml sets it: the EMLAs sized for the duty's strokes.
+const hdmm::selection::SelectionProblem& dutyProblem() {
+  static const hdmm::selection::SelectionProblem problem = [] {
+    const Selection& s = selection();
+    hdmm::selection::SelectionProblem p = s.problem;
+    p.emla_options = s.in.sweep.emla;
+    p.metric_options = s.in.sweep.metrics;
+    hdmm::selection::sizeForDutyStrokes(p);
+    return p;
+  }();
+  return problem;
+}
+
 void BM_ExhaustiveSampleDuty(benchmark::State& state) {
-  const Selection& s = selection();
-  hdmm::selection::SelectionProblem problem = s.problem;
-  problem.emla_options = s.in.sweep.emla;
-  problem.metric_options = s.in.sweep.metrics;
-  hdmm::selection::sizeForDutyStrokes(problem);
+  const hdmm::selection::SelectionProblem& problem = dutyProblem();
   hdmm::selection::ExhaustiveOptions o;
   o.threads = 2;
   hdmm::selection::ExhaustiveResult r;
@@ -181,8 +190,9 @@ void BM_ExhaustiveSampleDuty(benchmark::State& state) {
   state.counters["front"] = static_cast<double>(r.front.size());
 }
 BENCHMARK(BM_ExhaustiveSampleDuty)->Unit(benchmark::kSecond)->Iterations(1)->UseRealTime();
+// NSGA-II on the reference problem at the duty's strokes (configs/xs031.yaml's), 64 x `range`.
 void BM_Nsga2Sample(benchmark::State& state) {
-  const Selection& s = selection();
+  const hdmm::selection::SelectionProblem& problem = dutyProblem();
   static const hdmm::selection::Catalogue sample =
       hdmm::io::loadCatalogue(std::string(HDMM_CONFIG_DIR) + "/../catalogues/sample");
   hdmm::selection::Nsga2Options o;
@@ -192,10 +202,10 @@ void BM_Nsga2Sample(benchmark::State& state) {
   // A first population alone, so that the threads' own buffers exist before the count.
   hdmm::selection::Nsga2Options warm = o;
   warm.generations = 0;
-  hdmm::selection::Nsga2Result r = hdmm::selection::runNsga2(s.problem, sample, warm);
+  hdmm::selection::Nsga2Result r = hdmm::selection::runNsga2(problem, sample, warm);
   hdmm::bench::HeapCounter heap;
   for (auto _ : state) {
-    r = hdmm::selection::runNsga2(s.problem, sample, o);
+    r = hdmm::selection::runNsga2(problem, sample, o);
     benchmark::DoNotOptimize(r.front.data());
   }
   state.counters["peak_heap_MB"] = heap.peakMegabytes();
