@@ -43,6 +43,16 @@ std::string shortSelection(const std::string& selection) {
 
 json readJson(const fs::path& p) { return json::parse(readFile(p)); }
 
+// `hdmm run` on the selection's first design: its summary.json (null when the run failed).
+json runFirstDesign(const TempDir& dir, const fs::path& selection) {
+  const fs::path run_out = dir.path() / "run";
+  const Result run = runHdmm("run " + quoted((selection / "design_001.yaml").string()) + " --out " +
+                                 quoted(run_out.string()) + " --no-figures",
+                             dir.path());
+  EXPECT_EQ(run.exit_code, 0) << run.err;
+  return run.exit_code == 0 ? readJson(run_out / "summary.json") : json();
+}
+
 double relative(double a, double b) {
   return std::abs(a - b) / std::max({std::abs(a), std::abs(b), 1e-300});
 }
@@ -78,12 +88,8 @@ TEST(SelectCommand, WritesTheFrontAndRunReproducesItsFirstDesign) {
   ASSERT_TRUE(first["on_front"].get<bool>());
   ASSERT_EQ(first["config"], "design_001.yaml");
 
-  const fs::path run_out = dir.path() / "run";
-  const Result run = runHdmm("run " + quoted((out / "design_001.yaml").string()) + " --out " +
-                                 quoted(run_out.string()) + " --no-figures",
-                             dir.path());
-  ASSERT_EQ(run.exit_code, 0) << run.err;
-  const json summary = readJson(run_out / "summary.json");
+  const json summary = runFirstDesign(dir, out);
+  ASSERT_FALSE(summary.is_null());
   const json& last = summary["sweep"].back();
   ASSERT_EQ(last["payload_kg"].get<double>(), s["payload_kg"].get<double>());
   double energy = 0;
@@ -153,12 +159,8 @@ TEST(SelectCommand, ShiftEnergyAtAPayloadMixIsTheRunsEnergiesThroughTheBattery) 
   const json s = readJson(out / "selection.json");
   ASSERT_FALSE(s["designs"].empty());
   const json& first = s["designs"][0];
-  const fs::path run_out = dir.path() / "run";
-  const Result run = runHdmm("run " + quoted((out / "design_001.yaml").string()) + " --out " +
-                                 quoted(run_out.string()) + " --no-figures",
-                             dir.path());
-  ASSERT_EQ(run.exit_code, 0) << run.err;
-  const json summary = readJson(run_out / "summary.json");
+  const json summary = runFirstDesign(dir, out);
+  ASSERT_FALSE(summary.is_null());
   double mix = 0;  // sum over the actuators of 0.25 E(0 kg) + 0.75 E(200 kg)
   for (const json& point : summary["sweep"]) {
     const double m = point["payload_kg"].get<double>();

@@ -441,6 +441,17 @@ struct PlainPeak {
   }
 };
 
+// The same peak, at the same sample, and the same first failure (or none).
+void expectSameAsPlain(const PartCheck& p, const PlainPeak& plain, double dt) {
+  SCOPED_TRACE(partLimitName(p.limit));
+  EXPECT_EQ(p.required, plain.peak);
+  EXPECT_EQ(p.required_t_s, static_cast<double>(plain.at) * dt);
+  if (std::isnan(plain.first))
+    EXPECT_TRUE(std::isnan(p.first_failure_t_s));
+  else
+    EXPECT_EQ(p.first_failure_t_s, plain.first);
+}
+
 TEST(PartChecks, StreamedChecksEqualAPlainLoopOnRandomDutiesOfAnyLength) {
   std::uint64_t state = 12345;
   const auto uniform = [&state](double lo, double hi) {  // a 64-bit LCG: the same on any system
@@ -491,16 +502,8 @@ TEST(PartChecks, StreamedChecksEqualAPlainLoopOnRandomDutiesOfAnyLength) {
     const PartCheck& life = c.check(PartLimit::ScrewLife);
     EXPECT_FALSE(life.pass);
     EXPECT_EQ(life.first_failure_t_s, life_first);
-    for (const auto& [limit, plain] : {std::pair{PartLimit::ScrewStaticLoad, static_load},
-                                       std::pair{PartLimit::ScrewNutSpeed, nut}}) {
-      const PartCheck& p = c.check(limit);
-      EXPECT_EQ(p.required, plain.peak) << partLimitName(limit);
-      EXPECT_EQ(p.required_t_s, static_cast<double>(plain.at) * dt) << partLimitName(limit);
-      if (std::isnan(plain.first))
-        EXPECT_TRUE(std::isnan(p.first_failure_t_s)) << partLimitName(limit);
-      else
-        EXPECT_EQ(p.first_failure_t_s, plain.first) << partLimitName(limit);
-    }
+    expectSameAsPlain(c.check(PartLimit::ScrewStaticLoad), static_load, dt);
+    expectSameAsPlain(c.check(PartLimit::ScrewNutSpeed), nut, dt);
     if (worst_b >= 0) {
       EXPECT_EQ(c.check(PartLimit::ScrewBuckling).required, force[at_b]);
       EXPECT_EQ(c.check(PartLimit::ScrewBuckling).required_t_s, static_cast<double>(at_b) * dt);
@@ -522,16 +525,8 @@ TEST(PartChecks, StreamedChecksEqualAPlainLoopOnRandomDutiesOfAnyLength) {
     g.max_input_speed_rad_s = 900;
     const GearheadCheck gc = checkGearhead(g, s, duty);
     expectRelative(gc.cubic_mean_torque_N_m, std::cbrt(t_cubes / weights));
-    for (const auto& [limit, plain] : {std::pair{PartLimit::GearheadPeakTorque, torque_peak},
-                                       std::pair{PartLimit::GearheadInputSpeed, input}}) {
-      const PartCheck& p = gc.check(limit);
-      EXPECT_EQ(p.required, plain.peak) << partLimitName(limit);
-      EXPECT_EQ(p.required_t_s, static_cast<double>(plain.at) * dt) << partLimitName(limit);
-      if (std::isnan(plain.first))
-        EXPECT_TRUE(std::isnan(p.first_failure_t_s)) << partLimitName(limit);
-      else
-        EXPECT_EQ(p.first_failure_t_s, plain.first) << partLimitName(limit);
-    }
+    expectSameAsPlain(gc.check(PartLimit::GearheadPeakTorque), torque_peak, dt);
+    expectSameAsPlain(gc.check(PartLimit::GearheadInputSpeed), input, dt);
   }
 }
 
