@@ -209,7 +209,7 @@ int runSelect(const SelectArgs& args) {
       if (d.config_file.empty()) continue;
       throwIfInterrupted();
       writeAtomically(dir / d.config_file, [&](std::ostream& o) {
-        io::writeDesignConfig(o, args.config, io::designActuators(d.evaluation),
+        io::writeDesignConfig(o, args.config, io::designActuators(problem, d.evaluation),
                               designHeader(report, d, i + 1));
       });
     }

@@ -91,10 +91,27 @@ YAML::Node emlaNode(const emla::EmlaParams& p) {
 
 }  // namespace
 
-std::vector<DesignActuator> designActuators(const selection::CandidateEvaluation& c) {
+std::vector<DesignActuator> designActuators(const selection::SelectionProblem& P,
+                                            const selection::CandidateEvaluation& c) {
+  if (c.actuators.size() != P.slots.size())
+    throw std::invalid_argument("designActuators: one evaluation per actuator expected");
   std::vector<DesignActuator> out;
-  for (const selection::ActuatorEvaluation& a : c.actuators)
-    out.push_back({a.emla.name, a.linear, a.bodies.barrel, a.bodies.rod, a.emla});
+  for (std::size_t i = 0; i < c.actuators.size(); ++i) {
+    const selection::ActuatorEvaluation& a = c.actuators[i];
+    const selection::ActuatorSlot& slot = P.slots[i];
+    DesignActuator d{a.emla.name, a.linear, a.bodies.barrel, a.bodies.rod, {}, {}, a.emla};
+    if (!a.linear) {
+      const selection::DirectParts parts = selection::directParts(slot, a.bodies);
+      const Joint& joint = P.model->joints[static_cast<std::size_t>(
+          P.model->actuators[static_cast<std::size_t>(slot.actuator)].joint)];
+      d.barrel = parts.host;
+      d.rod = parts.moving;
+      if (joint.parent > 0)
+        d.host_body = P.model->body_names[static_cast<std::size_t>(joint.parent)];
+      d.moving_body = joint.name;
+    }
+    out.push_back(std::move(d));
+  }
   return out;
 }
 
@@ -103,9 +120,23 @@ void writeDesignConfig(std::ostream& out, const std::string& source,
   YAML::Node root = YAML::LoadFile(source);
   YAML::Node machine_actuators = root["machine"]["actuators"];
   YAML::Node emlas = root["emla"]["actuators"];
+  // A direct actuator's parts: one more inertial of the body that carries each, in its frame.
+  const auto addInertial = [&root](const std::string& body, const SpatialInertia<double>& part) {
+    if (body.empty() || part.mass == 0) return;
+    for (YAML::Node b : root["machine"]["bodies"])
+      if (b["name"].as<std::string>() == body) {
+        b["inertials"].push_back(inertial(part, YAML::Node(YAML::NodeType::Map)));
+        return;
+      }
+    throw std::invalid_argument("writeDesignConfig: no body '" + body + "'");
+  };
   for (const DesignActuator& d : actuators) {
     emlas[d.name] = emlaNode(d.emla);
-    if (!d.linear) continue;
+    if (!d.linear) {
+      addInertial(d.host_body, d.barrel);
+      addInertial(d.moving_body, d.rod);
+      continue;
+    }
     bool found = false;
     for (YAML::Node a : machine_actuators)
       if (a["name"].as<std::string>() == d.name) {

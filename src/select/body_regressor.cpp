@@ -1,5 +1,6 @@
 #include "hdmm/select/body_regressor.hpp"
 
+#include <algorithm>
 #include <stdexcept>
 #include <string>
 
@@ -8,7 +9,8 @@
 namespace hdmm::selection {
 
 BodyRegressor bodyRegressor(const Model& model, const IkResult& motion,
-                            const std::vector<int>& bodies, const CancellationCheck& check) {
+                            const std::vector<int>& bodies, const std::vector<int>& kept,
+                            const CancellationCheck& check) {
   for (std::size_t i = 0; i < bodies.size(); ++i) {
     if (bodies[i] <= 0 || bodies[i] >= model.nbodies())
       throw std::invalid_argument("bodyRegressor: body " + std::to_string(bodies[i]) +
@@ -18,11 +20,18 @@ BodyRegressor bodyRegressor(const Model& model, const IkResult& motion,
         throw std::invalid_argument("bodyRegressor: body " + std::to_string(bodies[i]) +
                                     " given twice");
   }
+  for (int b : kept)
+    if (std::find(bodies.begin(), bodies.end(), b) == bodies.end())
+      throw std::invalid_argument("bodyRegressor: kept body " + std::to_string(b) +
+                                  " is not one of the bodies");
   BodyRegressor R;
   R.bodies = bodies;
+  R.kept = kept;
 
-  Model without = model;  // the chosen bodies massless
-  for (int b : bodies) without.inertias[b] = SpatialInertia<double>{};
+  Model without = model;  // the chosen bodies massless, but for those kept
+  for (int b : bodies)
+    if (std::find(kept.begin(), kept.end(), b) == kept.end())
+      without.inertias[b] = SpatialInertia<double>{};
   R.base = study::affineLoads(without, motion);
 
   Model unit = without;  // one body at a time carries a unit parameter

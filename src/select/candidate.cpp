@@ -1,5 +1,6 @@
 #include "hdmm/select/candidate.hpp"
 
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <atomic>
 #include <cmath>
@@ -21,7 +22,7 @@ SelectionProblem selectionProblem(const Model& model, const IkResult& motion,
   P.motion = &motion;
   P.payload_kg = payload_kg;
   P.required_life_h = required_life_h;
-  std::vector<int> bodies;
+  std::vector<int> bodies, kept;
   const study::GeometryCheck geometry = study::checkGeometry(model, 0.0);
   for (int a = 0; a < model.nq(); ++a) {
     const Actuator& act = model.actuators[a];
@@ -42,10 +43,28 @@ SelectionProblem selectionProblem(const Model& model, const IkResult& motion,
       bodies.push_back(act.rod_joint);
       slot.pin_length_at_zero_m = act.offset_m;
       slot.rod_frame_offset_m = act.rod_frame_offset_m;
+    } else {
+      // The links of the prismatic joint, each once (two telescope stages may share one).
+      const auto position = [&bodies, &kept](int body) {
+        const auto it = std::find(bodies.begin(), bodies.end(), body);
+        if (it != bodies.end()) return static_cast<int>(it - bodies.begin());
+        bodies.push_back(body);
+        kept.push_back(body);
+        return static_cast<int>(bodies.size()) - 1;
+      };
+      const Joint& joint = model.joints[static_cast<std::size_t>(act.joint)];
+      slot.moving_body = position(act.joint);
+      if (joint.parent > 0) slot.host_body = position(joint.parent);
+      // x along the joint axis: the moving body's frame is the joint frame moved by y along it.
+      const Eigen::Vector3d axis = joint.screw.head<3>().normalized();
+      slot.moving_axis.R =
+          Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitX(), axis).toRotationMatrix();
+      slot.host_axis = joint.placement * slot.moving_axis;
+      slot.joint_offset_m = act.offset_m;
     }
     P.slots.push_back(slot);
   }
-  P.regressor = bodyRegressor(model, motion, bodies);
+  P.regressor = bodyRegressor(model, motion, bodies, kept);
   static std::atomic<std::uint64_t> problems{0};
   P.id = ++problems;
   P.stroke_m.assign(P.slots.size(), std::vector<double>(motion.samples.size()));
@@ -77,6 +96,30 @@ EmlaBodies slotBodies(const ActuatorSlot& slot, const EmlaPartsGeometry& g) {
                       slot.rod_frame_offset_m, slot.body);
   const EmlaBodies probe = emlaBodies(g, slot.stroke_m, 0, 0, slot.body);
   return emlaBodies(g, slot.stroke_m, probe.min_pin_length_m, 0, slot.body);
+}
+
+DirectParts directParts(const ActuatorSlot& slot, const EmlaBodies& bodies) {
+  // The rod's pin on the axis, this far from the moving body's origin: the pin-to-pin length
+  // minus the joint travel, both at the stroke origin.
+  SE3d pin = slot.moving_axis;
+  pin.p = slot.moving_axis.R.col(0) *
+          (bodies.min_pin_length_m - (slot.stroke_origin_m + slot.joint_offset_m));
+  return {bodies.barrel.expressedIn(slot.host_axis), bodies.rod.expressedIn(pin)};
+}
+
+void addSlotParameters(const ActuatorSlot& slot, const EmlaBodies& bodies,
+                       std::vector<InertialParameters>& pi) {
+  const auto add = [&pi](int position, const SpatialInertia<double>& inertia) {
+    if (position >= 0) pi[static_cast<std::size_t>(position)] += toParameters(inertia);
+  };
+  if (slot.barrel_body >= 0) {
+    add(slot.barrel_body, bodies.barrel);
+    add(slot.rod_body, bodies.rod);
+  } else if (slot.moving_body >= 0) {
+    const DirectParts d = directParts(slot, bodies);
+    add(slot.host_body, d.host);
+    add(slot.moving_body, d.moving);
+  }
 }
 
 void sizeForDutyStrokes(SelectionProblem& P) {
@@ -165,10 +208,7 @@ CandidateEvaluation evaluateCandidate(const SelectionProblem& P,
     if (e.linear)  // the shortest retracted length the parts allow, of l_0
       e.fit_utilisation_percent =
           100 * e.bodies.min_pin_length_m / (slot.pin_length_at_zero_m + slot.stroke_origin_m);
-    if (slot.barrel_body >= 0) {
-      w.pi[static_cast<std::size_t>(slot.barrel_body)] = toParameters(e.bodies.barrel);
-      w.pi[static_cast<std::size_t>(slot.rod_body)] = toParameters(e.bodies.rod);
-    }
+    addSlotParameters(slot, e.bodies, w.pi);
     e.emla = assembleEmla(slot.base, e.parts, e.bodies, slot.body, P.assembly);
     e.mass_kg = emlaMass_kg(e.parts, e.bodies);
     e.price_EUR = emlaPrice_EUR(e.parts, e.bodies);

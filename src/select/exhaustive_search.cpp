@@ -18,7 +18,7 @@ std::vector<std::vector<int>> bodyLoadDependencies(const SelectionProblem& P) {
     for (std::size_t b = 0; b < n; ++b) {
       const ActuatorSlot& s = P.slots[b];
       bool loads_a = false;
-      for (const int body : {s.barrel_body, s.rod_body})
+      for (const int body : {s.barrel_body, s.rod_body, s.host_body, s.moving_body})
         if (body >= 0 && P.regressor.Y[static_cast<std::size_t>(body)][a].rows() > 0)
           loads_a = true;
       if (loads_a) loads[a].push_back(static_cast<int>(b));

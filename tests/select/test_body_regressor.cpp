@@ -124,6 +124,43 @@ TEST(BodyRegressor, ModelBodiesReproduceTheReferenceLoads) {
   EXPECT_EQ(R.Y[0][static_cast<std::size_t>(tilt)].rows(), 0);
 }
 
+// Kept bodies (the links that carry a direct EMLA's parts) keep their model inertia in the base:
+// parameters add to it. With extra random bodies on the boom and the telescope's extension, the
+// products equal the RNEA of the model holding the sums (1e-9 of the peak, every 20th sample,
+// 100 kg), and with no extra they reproduce the model's loads.
+TEST(BodyRegressor, KeptBodiesAddTheirParametersToTheModelInertia) {
+  const Model& model = ref().in.model;
+  const int extension = model.actuators[2].joint, boom = model.joints[extension].parent;
+  IkResult part;
+  for (std::size_t k = 0; k < ref().motion.samples.size(); k += 20)
+    part.samples.push_back(ref().motion.samples[k]);
+  const BodyRegressor R = bodyRegressor(model, part, {boom, extension}, {boom, extension});
+  EXPECT_EQ(R.kept, (std::vector<int>{boom, extension}));
+  std::mt19937 rng(7);
+  Model sum = model;
+  std::vector<InertialParameters> pi;
+  for (int b : {boom, extension}) {
+    const SpatialInertia<double> extra = randomBody(rng);
+    sum.inertias[b] = sum.inertias[b] + extra;
+    pi.push_back(toParameters(extra));
+  }
+  const study::AffineLoads L = loadsWithBodies(R, pi);
+  const auto with = actuatorLoads(sum, part, 100.0), without = actuatorLoads(model, part, 100.0);
+  for (int a = 0; a < model.nq(); ++a) {
+    const auto ua = static_cast<std::size_t>(a);
+    double peak = 0, worst = 0, worst_base = 0;
+    for (std::size_t k = 0; k < with.size(); ++k) {
+      peak = std::max(peak, std::abs(with[k][a]));
+      worst = std::max(worst, std::abs(L.f0_N[ua][k] + 100 * L.f1_N_kg[ua][k] - with[k][a]));
+      worst_base = std::max(
+          worst_base, std::abs(R.base.f0_N[ua][k] + 100 * R.base.f1_N_kg[ua][k] - without[k][a]));
+    }
+    EXPECT_LT(worst, 1e-9 * peak) << "actuator " << a;
+    EXPECT_LT(worst_base, 1e-9 * peak) << "actuator " << a;
+  }
+  EXPECT_THROW(bodyRegressor(model, part, {boom}, {extension}), std::invalid_argument);
+}
+
 TEST(BodyRegressor, RejectsTheBaseAndRepeatedBodies) {
   const Model& model = ref().in.model;
   EXPECT_THROW(bodyRegressor(model, ref().motion, {0}), std::invalid_argument);

@@ -78,7 +78,7 @@ TEST(DesignConfig, LoadsBackAsTheDesignAndReproducesItsNumbers) {
   const std::string file = (dir.path() / "design.yaml").string();
   {
     std::ofstream out(file);
-    io::writeDesignConfig(out, test::referenceConfigPath(), io::designActuators(c),
+    io::writeDesignConfig(out, test::referenceConfigPath(), io::designActuators(problem, c),
                           "a test design\nsecond line");
   }
   const io::StudyInputs in = io::loadStudy(file, {.trajectory = true, .emla = true});
@@ -87,7 +87,14 @@ TEST(DesignConfig, LoadsBackAsTheDesignAndReproducesItsNumbers) {
     SCOPED_TRACE(c.actuators[i].emla.name);
     expectSameEmla(in.emlas[i], c.actuators[i].emla);
     const Actuator& act = in.model.actuators[i];
-    if (act.kind != ActuatorKind::Linear) continue;
+    if (act.kind != ActuatorKind::Linear) {
+      // The telescope's parts added to the boom's and the extension's source inertia.
+      const DirectParts d = directParts(problem.slots[i], c.actuators[i].bodies);
+      const int boom = in.model.joints[act.joint].parent;
+      expectSameBody(in.model.inertias[boom], ref().in.model.inertias[boom] + d.host);
+      expectSameBody(in.model.inertias[act.joint], ref().in.model.inertias[act.joint] + d.moving);
+      continue;
+    }
     expectSameBody(in.model.inertias[act.barrel_joint], c.actuators[i].bodies.barrel);
     expectSameBody(in.model.inertias[act.rod_joint], c.actuators[i].bodies.rod);
   }

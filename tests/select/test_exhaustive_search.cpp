@@ -157,11 +157,12 @@ const std::vector<Objective> kThree = {Objective::Energy, Objective::Mass, Objec
 TEST(ExhaustiveSearch, DependenciesFromTheRegressorMatchTheEvaluations) {
   const auto loads = bodyLoadDependencies(problem());
   ASSERT_EQ(loads.size(), 3u);
-  // lift <- lift, tilt; tilt <- tilt; the telescope's parts are not in the dynamics.
-  EXPECT_EQ(loads[0], (std::vector<int>{0, 1}));
-  EXPECT_EQ(loads[1], (std::vector<int>{1}));
-  EXPECT_TRUE(loads[2].empty());
-  EXPECT_EQ(couplingGroups(problem()), (std::vector<std::vector<int>>{{0, 1}, {2}}));
+  // lift <- lift, tilt, telescope; tilt <- tilt, telescope (its EMLA rides in the boom on the
+  // tilt link); telescope <- telescope (its rod in the extension): one group.
+  EXPECT_EQ(loads[0], (std::vector<int>{0, 1, 2}));
+  EXPECT_EQ(loads[1], (std::vector<int>{1, 2}));
+  EXPECT_EQ(loads[2], (std::vector<int>{2}));
+  EXPECT_EQ(couplingGroups(problem()), (std::vector<std::vector<int>>{{0, 1, 2}}));
 
   Catalogue heavy = small();
   heavy.motors.push_back(heavy.motors[0]);
@@ -247,17 +248,15 @@ TEST(ExhaustiveSearch, FrontAndRankingEqualTheBruteForce) {
     EXPECT_TRUE(sameChoice(r.ranked[i].choice, feasible[i]->choice)) << i;
     EXPECT_LT(relative(r.ranked[i].objectives[0], feasible[i]->values[0]), 1e-12);
   }
-  // The groups were enumerated jointly: lift and tilt, then the telescope.
-  ASSERT_EQ(r.groups.size(), 2u);
-  EXPECT_TRUE(r.groups[0].joint && r.groups[1].joint);
-  // A whole design is feasible when each group's part is: the brute force's count is the
-  // product of the groups'.
-  EXPECT_EQ(r.groups[0].feasible * r.groups[1].feasible,
-            static_cast<std::uint64_t>(feasible.size()));
+  // The one group (the telescope's parts load the lift and the tilt) was enumerated jointly.
+  ASSERT_EQ(r.groups.size(), 1u);
+  EXPECT_TRUE(r.groups[0].joint);
+  EXPECT_EQ(r.groups[0].feasible, static_cast<std::uint64_t>(feasible.size()));
   EXPECT_EQ(r.feasible_designs, static_cast<double>(feasible.size()));
-  // The tilt, which nothing else loads, is judged alone first; only its passing options pair.
+  // The telescope, which nothing else loads, is judged alone first; only its passing options
+  // pair.
   EXPECT_EQ(static_cast<double>(r.groups[0].evaluated),
-            static_cast<double>(r.screened[1]) + r.groups[0].paired);
+            static_cast<double>(r.screened[2]) + r.groups[0].paired);
 }
 
 TEST(ExhaustiveSearch, CountsAddUp) {
@@ -278,17 +277,18 @@ TEST(ExhaustiveSearch, CountsAddUp) {
   // Independent count of the screening: the options of each actuator that screenOption passes.
   const auto kept = screenedOptions(problem(), small());
   for (std::size_t a = 0; a < 3; ++a) EXPECT_EQ(r.screened[a], kept[a].size());
-  EXPECT_EQ(r.evaluated, r.groups[0].evaluated + r.groups[1].evaluated);
-  // The tilt's options that pass, from full evaluations of the whole machine.
-  std::uint64_t tilt_pass = 0;
-  for (const std::size_t i : kept[1])
-    tilt_pass += evaluateCandidate(problem(), small(),
-                                   {decodeOption(small(), kept[0][0]), decodeOption(small(), i),
-                                    decodeOption(small(), kept[2][0])})
-                     .actuators[1]
+  ASSERT_EQ(r.groups.size(), 1u);
+  EXPECT_EQ(r.evaluated, r.groups[0].evaluated);
+  // The telescope's options that pass, from full evaluations of the whole machine.
+  std::uint64_t tele_pass = 0;
+  for (const std::size_t i : kept[2])
+    tele_pass += evaluateCandidate(problem(), small(),
+                                   {decodeOption(small(), kept[0][0]),
+                                    decodeOption(small(), kept[1][0]), decodeOption(small(), i)})
+                     .actuators[2]
                      .pass();
-  EXPECT_EQ(r.passed_alone, tilt_pass);
-  EXPECT_EQ(r.evaluated, kept[1].size() + kept[0].size() * tilt_pass + kept[2].size());
+  EXPECT_EQ(r.passed_alone, tele_pass);
+  EXPECT_EQ(r.evaluated, kept[2].size() + kept[0].size() * kept[1].size() * tele_pass);
   // The plan: the same screening and groups, nothing evaluated.
   ExhaustiveOptions o;
   o.plan = ExhaustiveOptions::Plan::Screen;
@@ -296,15 +296,16 @@ TEST(ExhaustiveSearch, CountsAddUp) {
   EXPECT_EQ(plan.evaluated, 0u);
   EXPECT_EQ(plan.screened, r.screened);
   EXPECT_EQ(plan.pruned, r.pruned);
-  ASSERT_EQ(plan.groups.size(), 2u);
-  EXPECT_EQ(plan.groups[0].options, static_cast<double>(kept[0].size() * kept[1].size()));
-  EXPECT_EQ(plan.groups[1].options, static_cast<double>(kept[2].size()));
+  ASSERT_EQ(plan.groups.size(), 1u);
+  EXPECT_EQ(plan.groups[0].options,
+            static_cast<double>(kept[0].size() * kept[1].size() * kept[2].size()));
   EXPECT_TRUE(plan.front.empty() && !plan.has_closest);
-  o.plan = ExhaustiveOptions::Plan::Alone;  // the tilt judged alone, nothing paired
+  o.plan = ExhaustiveOptions::Plan::Alone;  // the telescope judged alone, nothing paired
   const ExhaustiveResult alone = exhaustiveSearch(problem(), small(), o);
-  EXPECT_EQ(alone.evaluated, kept[1].size());
-  EXPECT_EQ(alone.passed_alone, tilt_pass);
-  EXPECT_EQ(alone.groups.at(0).paired, static_cast<double>(kept[0].size() * tilt_pass));
+  EXPECT_EQ(alone.evaluated, kept[2].size());
+  EXPECT_EQ(alone.passed_alone, tele_pass);
+  EXPECT_EQ(alone.groups.at(0).paired,
+            static_cast<double>(kept[0].size() * kept[1].size() * tele_pass));
   EXPECT_TRUE(alone.front.empty() && !alone.has_closest);
 }
 
@@ -334,7 +335,7 @@ TEST(ExhaustiveSearch, FixedPointReachesTheBruteForceFront) {
   o.joint_limit = 0;
   o.keep = 1;  // the contexts are the front and the ranked designs
   const ExhaustiveResult r = exhaustiveSearch(problem(), small(), o);
-  ASSERT_EQ(r.groups.size(), 2u);
+  ASSERT_EQ(r.groups.size(), 1u);
   EXPECT_FALSE(r.groups[0].joint);
   EXPECT_TRUE(r.groups[0].converged);
   EXPECT_GE(r.groups[0].iterations, 2u);  // it left the lightest options it started from

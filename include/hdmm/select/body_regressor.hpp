@@ -6,8 +6,10 @@
 // The inverse dynamics are linear in every body's inertial parameters pi_b (Atkeson et al. 1986;
 // gravity enters as the base acceleration, so it is linear too) and in the payload mass m:
 //   f_a(t_k) = f0_a(t_k) + m f1_a(t_k) + sum_b Y_ab(t_k) pi_b,
-// where f0 and f1 are the loads with the chosen bodies massless and Y_ab(t_k), a row of 10, is the
-// load on actuator a per unit of each parameter of body b. Column j of Y_ab is the load of an RNEA
+// where f0 and f1 are the loads with the chosen bodies massless (or, for the bodies kept, with
+// their model inertia: the links that carry a direct EMLA's parts, whose parameters then add to
+// the link's) and Y_ab(t_k), a row of 10, is the load on actuator a per unit of each parameter of
+// body b. Column j of Y_ab is the load of an RNEA
 // in which body b alone has the inertia of the j-th unit parameter vector and every other body,
 // the payload included, is massless: the same code as every other load, so that the products
 // equal a full RNEA with the candidate's bodies to rounding.
@@ -24,7 +26,8 @@ using RegressorRows = Eigen::Matrix<double, Eigen::Dynamic, 10>;  // samples x 1
 
 struct BodyRegressor {
   std::vector<int> bodies;  // tree bodies, in the order of Y and of the parameters
-  study::AffineLoads base;  // the loads with those bodies massless
+  std::vector<int> kept;    // those of them whose model inertia the base keeps
+  study::AffineLoads base;  // the loads with the other bodies massless
   // Y[i][a]: row k is d f_a(t_k) / d pi_{bodies[i]}; empty where body i never loads actuator a.
   std::vector<std::vector<RegressorRows>> Y;
   // Per actuator, the columns of Y that are not identically zero, side by side (a planar motion
@@ -37,13 +40,16 @@ struct BodyRegressor {
   std::vector<Columns> columns;  // one per actuator
 };
 
-// The regressor of `bodies` (distinct tree bodies, none the base) along `motion`. `check` is
-// called every 1,000 samples.
+// The regressor of `bodies` (distinct tree bodies, none the base) along `motion`. The base loads
+// keep the model inertia of the bodies also in `kept` (parameters then add to it) and hold the
+// other bodies massless (parameters replace them). `check` is called every 1,000 samples.
 BodyRegressor bodyRegressor(const Model& model, const IkResult& motion,
-                            const std::vector<int>& bodies, const CancellationCheck& check = {});
+                            const std::vector<int>& bodies, const std::vector<int>& kept = {},
+                            const CancellationCheck& check = {});
 
-// The loads with body bodies[i] of parameters pi[i]: the base loads with f0 (and its sampled
-// rates) replaced by f0 + sum_i Y[i] pi[i]; f1, the payload's term, is unchanged.
+// The loads with body bodies[i] of parameters pi[i] (added to its model inertia if kept): the
+// base loads with f0 (and its sampled rates) replaced by f0 + sum_i Y[i] pi[i]; f1, the payload's
+// term, is unchanged.
 study::AffineLoads loadsWithBodies(const BodyRegressor& regressor,
                                    const std::vector<InertialParameters>& pi);
 

@@ -1,10 +1,11 @@
 #pragma once
 // One machine design of a selection, evaluated in full on the study's motion at one payload:
-// every linear actuator's barrel and rod from the body model of its parts (their weight and
-// inertia in the closed-chain loads through the regressor, so the tilt EMLA's weight loads the
-// lift), every EMLA assembled from its parts, the EMLA chain and metrics of the study, the motor
-// and drive limits of the sizing (study/sizing.hpp) and the part checks (part_checks.hpp).
-// Direct actuators (the telescope) keep the model's bodies: their parts' weight is not modelled.
+// every actuator's barrel and rod from the body model of its parts, their weight and inertia in
+// the closed-chain loads through the regressor (so the tilt EMLA's weight loads the lift, and
+// the telescope's loads the lift and the tilt), every EMLA assembled from its parts, the EMLA
+// chain and metrics of the study, the motor and drive limits of the sizing (study/sizing.hpp) and
+// the part checks (part_checks.hpp). A linear actuator's barrel and rod replace the model's; a
+// direct actuator's (the telescope's EMLA inside the boom) add to the links that carry them.
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -26,6 +27,14 @@ struct ActuatorSlot {
   // The mounts' pin-to-pin length at stroke 0 (an EMLA retracted at the origin is that plus the
   // origin long), and where the rod's pin lies in its frame.
   double pin_length_at_zero_m = 0, rod_frame_offset_m = 0;
+  // Direct only (a prismatic joint, y = q + joint_offset_m): the positions in the regressor's
+  // bodies of the joint's parent, the host that holds the barrel (-1: the fixed base, which no
+  // weight loads), and of its child, the moving body that holds the rod; the EMLA's axis frame
+  // in each (x along the joint axis, origin at the joint's origin at y = 0 in the host, at the
+  // moving body's origin in it). See directParts.
+  int host_body = -1, moving_body = -1;
+  SE3d host_axis, moving_axis;
+  double joint_offset_m = 0;
   emla::EmlaParams base;  // the config's EMLA: gearbox, bus voltage, screw viscous term
   ScrewMounting mounting;
   BodyModelOptions body;
@@ -47,7 +56,8 @@ struct SelectionProblem {
   AssemblyOptions assembly;
 };
 
-// The problem of `model` on `motion`: the regressor of every linear actuator's barrel and rod,
+// The problem of `model` on `motion`: the regressor of every linear actuator's barrel and rod
+// and of the links that carry a direct actuator's parts (their model inertia kept in its base),
 // a slot per actuator with the EMLA of `emlas` as its base.
 SelectionProblem selectionProblem(const Model& model, const IkResult& motion,
                                   const std::vector<emla::EmlaParams>& emlas, double payload_kg,
@@ -56,6 +66,21 @@ SelectionProblem selectionProblem(const Model& model, const IkResult& motion,
 // The bodies of `g`'s parts in `slot`: on its mounts (linear), or, for a direct actuator, on a
 // rod tube just as long as the travel.
 EmlaBodies slotBodies(const ActuatorSlot& slot, const EmlaPartsGeometry& g);
+
+// A direct actuator's parts in the bodies that carry them, along the joint axis: the barrel
+// fixed in the host with its base pin at the joint's origin (the rear of the slide), the rod in
+// the moving body with its pin where the EMLA retracted at the stroke origin reaches, so that
+// the pin-to-pin length is bodies.min_pin_length_m + q - stroke_origin_m. `host` is in the host's
+// frame, `moving` in the moving body's.
+struct DirectParts {
+  SpatialInertia<double> host, moving;
+};
+DirectParts directParts(const ActuatorSlot& slot, const EmlaBodies& bodies);
+
+// Adds the inertial parameters of `bodies`, the parts of `slot`, to those of the regressor's
+// bodies that carry them: a linear actuator's barrel and rod, a direct one's host and moving body.
+void addSlotParameters(const ActuatorSlot& slot, const EmlaBodies& bodies,
+                       std::vector<InertialParameters>& pi);
 
 // Sizes every actuator for the strokes the duty uses, from its smallest to its largest stroke
 // on the motion, instead of the mechanism's usable range: an EMLA retracted at the duty's

@@ -13,10 +13,11 @@
 //      speed) depend on one actuator's option alone and on the motion, so an option that fails
 //      one fails in every machine: it is pruned before any load is computed.
 //   2. Coupling groups: actuator a's loads depend on the option of actuator b only when b's
-//      barrel or rod loads a (a non-empty regressor block Y[body][a]). The groups are the
-//      connected components of that relation; an actuator's evaluation depends only on the
-//      options of its group, so groups are searched apart.
-//   3. Within a group: a member that no other actuator loads (the tilt) is evaluated alone
+//      barrel or rod (or, direct, the links carrying them) loads a (a non-empty regressor block
+//      Y[body][a]; the telescope's parts, in the boom, load the lift and the tilt). The groups
+//      are the connected components of that relation; an actuator's evaluation depends only on
+//      the options of its group, so groups are searched apart.
+//   3. Within a group: a member that no other actuator loads (the telescope) is evaluated alone
 //      first, and only its options that pass are paired. Then the joint enumeration of the
 //      product of the options when it is at most `joint_limit`; otherwise a fixed-point
 //      iteration (not proven exact; see ExhaustiveResult::Group::converged and the test against
@@ -125,8 +126,9 @@ struct ExhaustiveResult {
 ExhaustiveResult exhaustiveSearch(const SelectionProblem& problem, const Catalogue& catalogue,
                                   const ExhaustiveOptions& options = {});
 
-// loads[a]: the actuators whose bodies (barrel or rod) load actuator a, from the regressor's
-// non-empty blocks, a itself included when its own bodies load it.
+// loads[a]: the actuators whose bodies (barrel or rod, or a direct actuator's host and moving
+// body) load actuator a, from the regressor's non-empty blocks, a itself included when its own
+// bodies load it.
 std::vector<std::vector<int>> bodyLoadDependencies(const SelectionProblem& problem);
 
 // The coupling groups of step 2, each in actuator order, ordered by their first actuator.
