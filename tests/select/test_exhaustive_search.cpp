@@ -152,8 +152,10 @@ void expectSameFront(const std::vector<Design>& front, const std::vector<const B
 
 const std::vector<Objective> kThree = {Objective::Energy, Objective::Mass, Objective::Price};
 
-// The dependency read from the regressor against full evaluations: a 20 kg heavier motor on
-// actuator b changes actuator a's RMS force exactly when b is among a's loads.
+// The dependency read from the regressor against full evaluations: a 20 kg heavier motor (in
+// the barrel) and a 5 kg heavier nut (in the rod) on actuator b change actuator a's RMS force
+// exactly when b is among a's loads (the telescope's motor, in the boom, does not load the
+// telescope; its nut, in the extension, does).
 TEST(ExhaustiveSearch, DependenciesFromTheRegressorMatchTheEvaluations) {
   const auto loads = bodyLoadDependencies(problem());
   ASSERT_EQ(loads.size(), 3u);
@@ -167,11 +169,14 @@ TEST(ExhaustiveSearch, DependenciesFromTheRegressorMatchTheEvaluations) {
   Catalogue heavy = small();
   heavy.motors.push_back(heavy.motors[0]);
   heavy.motors.back().mass_kg += 20;
+  heavy.screws.push_back(heavy.screws[1]);
+  heavy.screws.back().nut_mass_kg += 5;
   const std::vector<PartChoice> base = {{0, 0, 1}, {0, 0, 1}, {0, 0, 1}};
   const CandidateEvaluation e0 = evaluateCandidate(problem(), heavy, base);
   for (int b = 0; b < 3; ++b) {
     std::vector<PartChoice> c = base;
     c[static_cast<std::size_t>(b)].motor = 3;
+    c[static_cast<std::size_t>(b)].screw = 3;
     const CandidateEvaluation e = evaluateCandidate(problem(), heavy, c);
     for (std::size_t a = 0; a < 3; ++a) {
       const bool dependent = std::find(loads[a].begin(), loads[a].end(), b) != loads[a].end();
