@@ -78,10 +78,11 @@ BENCHMARK(BM_CandidateDirectRoute)->Unit(benchmark::kMillisecond);
 // The exhaustive search of catalogues/sample on the reference problem at 200 kg (the full duty).
 // BM_ExhaustiveSampleScreen times the plan (screening, and the members that nothing else loads
 // judged alone). Counters: the options per actuator, those left by screening, the evaluations
-// alone and the combinations the joint enumeration then pairs (the sum over the groups). When that count at the measured cost
-// of one whole candidate on two threads exceeds kBudget_s, BM_ExhaustiveSample does not run the
-// search and reports the count and the estimate instead (as its error message). A group whose
-// members judged alone all fail counts the closest pass's limit.
+// alone and the combinations the joint enumeration then pairs (the sum over the groups). When
+// that count at the measured cost of one whole candidate on two threads exceeds kBudget_s,
+// BM_ExhaustiveSample does not run the search and reports the count and the estimate instead
+// (as its error message). A group whose members judged alone all fail counts the closest pass's
+// limit.
 const hdmm::selection::Catalogue& sampleCatalogue() {
   static const hdmm::selection::Catalogue c =
       hdmm::io::loadCatalogue(std::string(HDMM_CONFIG_DIR) + "/../catalogues/sample");
