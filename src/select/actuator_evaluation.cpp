@@ -14,18 +14,12 @@ namespace hdmm::selection {
 void setSlotParameters(const SelectionProblem& P, std::size_t slot, const EmlaParts& parts,
                        std::vector<InertialParameters>& pi) {
   const ActuatorSlot& s = P.slots.at(slot);
-  if (s.barrel_body < 0) return;
-  const EmlaBodies b = slotBodies(s, partsGeometry(parts));
-  pi.at(static_cast<std::size_t>(s.barrel_body)) = toParameters(b.barrel);
-  pi.at(static_cast<std::size_t>(s.rod_body)) = toParameters(b.rod);
+  setSlotParameters(s, slotBodies(s, partsGeometry(parts)), pi);
 }
 
 void setSlotParameters(const SelectionProblem& P, std::size_t slot, const ActuatorEvaluation& e,
                        std::vector<InertialParameters>& pi) {
-  const ActuatorSlot& s = P.slots.at(slot);
-  if (s.barrel_body < 0) return;
-  pi.at(static_cast<std::size_t>(s.barrel_body)) = toParameters(e.bodies.barrel);
-  pi.at(static_cast<std::size_t>(s.rod_body)) = toParameters(e.bodies.rod);
+  setSlotParameters(P.slots.at(slot), e.bodies, pi);
 }
 
 void considerBinding(const std::string& actuator, const char* check, double utilisation,
@@ -40,8 +34,10 @@ void considerBinding(const std::string& actuator, const char* check, double util
 
 namespace {
 
+// The bodies whose parameters are the slot's parts (selectionProblem gives no body two slots).
 bool ownBody(const ActuatorSlot& slot, int body) {
-  return body == slot.barrel_body || body == slot.rod_body;
+  return body >= 0 && (body == slot.barrel_body || body == slot.rod_body ||
+                       body == slot.host_body || body == slot.moving_body);
 }
 
 ScrewMounting slotMounting(const ActuatorSlot& slot, const ScrewEntry& screw) {

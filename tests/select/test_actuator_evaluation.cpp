@@ -136,21 +136,22 @@ TEST(ActuatorEvaluation, StopsAtAFailedLoadCheck) {
 }
 
 // The bound of the lift's load checks over the bodies of every tilt option of the small
-// catalogue: each check's utilisation on the bound is at most its value in the full evaluation
-// with each tilt option, so an option it fails fails with every tilt (the bound prunes only what
-// brute force rejects); with one tilt option alone, the bound is that evaluation's to 1e-8 (the
-// margin of 1e-10 on the force).
+// catalogue (the telescope's option 0 in every machine, its parts in the boom): each check's
+// utilisation on the bound is at most its value in the full evaluation with each tilt option, so an
+// option it fails fails with every tilt (the bound prunes only what brute force rejects); with one
+// tilt option alone, the bound is that evaluation's to 1e-8 (the margin of 1e-10 on the force).
 TEST(ActuatorEvaluation, LoadCheckBoundIsBelowEveryMachine) {
   const Catalogue& cat = test::smallCatalogue();
   const std::size_t G = cat.gearheads.size(), S = cat.screws.size();
   const std::size_t options = cat.motors.size() * G * S;
   const auto choice = [&](std::size_t i) { return PartChoice{i / (G * S), (i / S) % G, i % S}; };
   SelectionProblem p = problem();
-  p.required_life_h = 3000;  // where some lift options fail their screw or gearhead
+  p.required_life_h = 1000;  // where some lift options fail their screw or gearhead
   std::vector<std::vector<InertialParameters>> sets;
   for (std::size_t t = 0; t < options; ++t) {
     std::vector<InertialParameters> pi(p.regressor.bodies.size(), InertialParameters::Zero());
     setSlotParameters(p, 1, partsOf(cat, {choice(t)})[0], pi);
+    setSlotParameters(p, 2, partsOf(cat, {choice(0)})[0], pi);  // the telescope's, in the boom
     sets.push_back(pi);
   }
   const OtherBodiesRange range = otherBodiesRange(p, 0, sets);

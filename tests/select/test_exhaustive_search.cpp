@@ -159,25 +159,31 @@ void expectSameFront(const std::vector<Design>& front, const std::vector<const B
 
 const std::vector<Objective> kThree = {Objective::Energy, Objective::Mass, Objective::Price};
 
-// The dependency read from the regressor against full evaluations: a 20 kg heavier motor on
-// actuator b changes actuator a's RMS force exactly when b is among a's loads.
+// The dependency read from the regressor against full evaluations: a 20 kg heavier motor (in
+// the barrel) and a 5 kg heavier nut (in the rod) on actuator b change actuator a's RMS force
+// exactly when b is among a's loads (the telescope's motor, in the boom, does not load the
+// telescope; its nut, in the extension, does).
 TEST(ExhaustiveSearch, DependenciesFromTheRegressorMatchTheEvaluations) {
   const auto loads = bodyLoadDependencies(problem());
   ASSERT_EQ(loads.size(), 3u);
-  // lift <- lift, tilt; tilt <- tilt; the telescope's parts are not in the dynamics.
-  EXPECT_EQ(loads[0], (std::vector<int>{0, 1}));
-  EXPECT_EQ(loads[1], (std::vector<int>{1}));
-  EXPECT_TRUE(loads[2].empty());
-  EXPECT_EQ(couplingGroups(problem()), (std::vector<std::vector<int>>{{0, 1}, {2}}));
+  // lift <- lift, tilt, telescope; tilt <- tilt, telescope (its EMLA rides in the boom on the
+  // tilt link); telescope <- telescope (its rod in the extension): one group.
+  EXPECT_EQ(loads[0], (std::vector<int>{0, 1, 2}));
+  EXPECT_EQ(loads[1], (std::vector<int>{1, 2}));
+  EXPECT_EQ(loads[2], (std::vector<int>{2}));
+  EXPECT_EQ(couplingGroups(problem()), (std::vector<std::vector<int>>{{0, 1, 2}}));
 
   Catalogue heavy = small();
   heavy.motors.push_back(heavy.motors[0]);
   heavy.motors.back().mass_kg += 20;
+  heavy.screws.push_back(heavy.screws[1]);
+  heavy.screws.back().nut_mass_kg += 5;
   const std::vector<PartChoice> base = {{0, 0, 1}, {0, 0, 1}, {0, 0, 1}};
   const CandidateEvaluation e0 = evaluateCandidate(problem(), heavy, base);
   for (int b = 0; b < 3; ++b) {
     std::vector<PartChoice> c = base;
     c[static_cast<std::size_t>(b)].motor = 3;
+    c[static_cast<std::size_t>(b)].screw = 3;
     const CandidateEvaluation e = evaluateCandidate(problem(), heavy, c);
     for (std::size_t a = 0; a < 3; ++a) {
       const bool dependent = std::find(loads[a].begin(), loads[a].end(), b) != loads[a].end();
@@ -254,18 +260,15 @@ TEST(ExhaustiveSearch, FrontAndRankingEqualTheBruteForce) {
     EXPECT_TRUE(sameChoice(r.ranked[i].choice, feasible[i]->choice)) << i;
     EXPECT_LT(relative(r.ranked[i].objectives[0], feasible[i]->values[0]), 1e-12);
   }
-  // The groups were enumerated jointly: lift and tilt, then the telescope.
-  ASSERT_EQ(r.groups.size(), 2u);
-  EXPECT_TRUE(r.groups[0].joint && r.groups[1].joint);
-  // A whole design is feasible when each group's part is: the brute force's count is the
-  // product of the groups'.
-  EXPECT_EQ(r.groups[0].feasible * r.groups[1].feasible,
-            static_cast<std::uint64_t>(feasible.size()));
+  // The one group (the telescope's parts load the lift and the tilt) was enumerated jointly.
+  ASSERT_EQ(r.groups.size(), 1u);
+  EXPECT_TRUE(r.groups[0].joint);
+  EXPECT_EQ(r.groups[0].feasible, static_cast<std::uint64_t>(feasible.size()));
   EXPECT_EQ(r.feasible_designs, static_cast<double>(feasible.size()));
-  // The tilt, which nothing else loads, is judged alone first; only its passing options pair,
-  // and the lift is evaluated once per distinct body among them.
-  EXPECT_TRUE(r.groups[0].reduced);
-  EXPECT_EQ(r.groups[0].evaluated, r.screened[1] + r.screened[0] * r.groups[0].bodies);
+  // The telescope, which nothing else loads, is judged alone first; only its passing options
+  // pair.
+  EXPECT_EQ(static_cast<double>(r.groups[0].evaluated),
+            static_cast<double>(r.screened[2]) + r.groups[0].paired);
 }
 
 TEST(ExhaustiveSearch, CountsAddUp) {
@@ -286,24 +289,18 @@ TEST(ExhaustiveSearch, CountsAddUp) {
   // Independent count of the screening: the options of each actuator that screenOption passes.
   const auto kept = screenedOptions(problem(), small());
   for (std::size_t a = 0; a < 3; ++a) EXPECT_EQ(r.screened[a], kept[a].size());
-  EXPECT_EQ(r.evaluated, r.groups[0].evaluated + r.groups[1].evaluated);
-  // The tilt's options that pass, from full evaluations of the whole machine.
-  std::uint64_t tilt_pass = 0;
-  for (const std::size_t i : kept[1])
-    tilt_pass += evaluateCandidate(problem(), small(),
-                                   {decodeOption(small(), kept[0][0]), decodeOption(small(), i),
-                                    decodeOption(small(), kept[2][0])})
-                     .actuators[1]
+  ASSERT_EQ(r.groups.size(), 1u);
+  EXPECT_EQ(r.evaluated, r.groups[0].evaluated);
+  // The telescope's options that pass, from full evaluations of the whole machine.
+  std::uint64_t tele_pass = 0;
+  for (const std::size_t i : kept[2])
+    tele_pass += evaluateCandidate(problem(), small(),
+                                   {decodeOption(small(), kept[0][0]),
+                                    decodeOption(small(), kept[1][0]), decodeOption(small(), i)})
+                     .actuators[2]
                      .pass();
-  EXPECT_EQ(r.passed_alone, tilt_pass);
-  // The lift once per distinct tilt body: at most one per passing tilt option.
-  EXPECT_LE(r.groups[0].bodies, tilt_pass);
-  EXPECT_EQ(r.evaluated, kept[1].size() + kept[0].size() * r.groups[0].bodies + kept[2].size());
-  // Without the reduction, once per pair.
-  ExhaustiveOptions joint;
-  joint.reduce_by_bodies = false;
-  EXPECT_EQ(exhaustiveSearch(problem(), small(), joint).evaluated,
-            kept[1].size() + kept[0].size() * tilt_pass + kept[2].size());
+  EXPECT_EQ(r.passed_alone, tele_pass);
+  EXPECT_EQ(r.evaluated, kept[2].size() + kept[0].size() * kept[1].size() * tele_pass);
   // The plan: the same screening and groups, nothing evaluated.
   ExhaustiveOptions o;
   o.plan = ExhaustiveOptions::Plan::Screen;
@@ -311,15 +308,16 @@ TEST(ExhaustiveSearch, CountsAddUp) {
   EXPECT_EQ(plan.evaluated, 0u);
   EXPECT_EQ(plan.screened, r.screened);
   EXPECT_EQ(plan.pruned, r.pruned);
-  ASSERT_EQ(plan.groups.size(), 2u);
-  EXPECT_EQ(plan.groups[0].options, static_cast<double>(kept[0].size() * kept[1].size()));
-  EXPECT_EQ(plan.groups[1].options, static_cast<double>(kept[2].size()));
+  ASSERT_EQ(plan.groups.size(), 1u);
+  EXPECT_EQ(plan.groups[0].options,
+            static_cast<double>(kept[0].size() * kept[1].size() * kept[2].size()));
   EXPECT_TRUE(plan.front.empty() && !plan.has_closest);
-  o.plan = ExhaustiveOptions::Plan::Alone;  // the tilt judged alone, nothing paired
+  o.plan = ExhaustiveOptions::Plan::Alone;  // the telescope judged alone, nothing paired
   const ExhaustiveResult alone = exhaustiveSearch(problem(), small(), o);
-  EXPECT_EQ(alone.evaluated, kept[1].size());
-  EXPECT_EQ(alone.passed_alone, tilt_pass);
-  EXPECT_EQ(alone.groups.at(0).paired, static_cast<double>(kept[0].size() * tilt_pass));
+  EXPECT_EQ(alone.evaluated, kept[2].size());
+  EXPECT_EQ(alone.passed_alone, tele_pass);
+  EXPECT_EQ(alone.groups.at(0).paired,
+            static_cast<double>(kept[0].size() * kept[1].size() * tele_pass));
   EXPECT_TRUE(alone.front.empty() && !alone.has_closest);
 }
 
@@ -342,14 +340,16 @@ TEST(ExhaustiveSearch, TwoThreadsGiveTheSameResult) {
   EXPECT_EQ(two.rejected, one.rejected);
 }
 
-// The fixed point (forced with joint_limit 0) reaches the joint enumeration's front and optimum.
+// The generic fixed point (forced with joint_limit 0, without the reduction by bodies that
+// would choose the context fixed point) reaches the joint enumeration's front and optimum.
 TEST(ExhaustiveSearch, FixedPointReachesTheBruteForceFront) {
   ExhaustiveOptions o;
   o.objectives = kThree;
   o.joint_limit = 0;
+  o.reduce_by_bodies = false;
   o.keep = 1;  // the contexts are the front and the ranked designs
   const ExhaustiveResult r = exhaustiveSearch(problem(), small(), o);
-  ASSERT_EQ(r.groups.size(), 2u);
+  ASSERT_EQ(r.groups.size(), 1u);
   EXPECT_FALSE(r.groups[0].joint);
   EXPECT_TRUE(r.groups[0].converged);
   EXPECT_GE(r.groups[0].iterations, 2u);  // it left the lightest options it started from
@@ -363,6 +363,45 @@ TEST(ExhaustiveSearch, FixedPointReachesTheBruteForceFront) {
   ASSERT_NE(best, nullptr);
   ASSERT_FALSE(e.ranked.empty());
   EXPECT_LT(relative(e.ranked[0].objectives[0], best->values[0]), 1e-12);
+}
+
+// The context fixed point over the telescope's body classes (forced with joint_limit 0): the
+// lift and tilt solved exactly given a few of the telescope's classes, the front's pairs probed
+// with the classes of the telescope's own front, until no new class comes on the front. On the
+// small catalogue it reaches the brute force's front and optimum.
+TEST(ExhaustiveSearch, ContextFixedPointReachesTheBruteForceFront) {
+  ExhaustiveOptions o;
+  o.objectives = kThree;
+  o.joint_limit = 0;
+  o.keep = 4;
+  const ExhaustiveResult r = exhaustiveSearch(problem(), small(), o);
+  ASSERT_EQ(r.groups.size(), 1u);
+  const ExhaustiveResult::Group& g = r.groups[0];
+  EXPECT_FALSE(g.joint);
+  EXPECT_FALSE(r.closest_exact);  // a fixed point, not proven exact
+  EXPECT_TRUE(g.converged);
+  EXPECT_GE(g.iterations, 1u);
+  // The telescope's classes: at most its passing options; fewer solved than there are.
+  EXPECT_GE(g.contexts, 1u);
+  EXPECT_LE(g.contexts, g.bodies);
+  EXPECT_LE(g.bodies, r.passed_alone);
+  expectSameFront(r.front, bruteFront(kThree), kThree);
+  // The joint optimum: the best design lexicographically (the ranked beyond it are the best of
+  // those evaluated, not proven to be the whole space's).
+  const Brute* best = nullptr;
+  for (const Brute& b : brute())
+    if (b.feasible && (!best || pick(b.values, kThree) < pick(best->values, kThree))) best = &b;
+  ASSERT_NE(best, nullptr);
+  ASSERT_FALSE(r.ranked.empty());
+  EXPECT_TRUE(sameChoice(r.ranked[0].choice, best->choice));
+  EXPECT_LT(relative(r.ranked[0].objectives[0], best->values[0]), 1e-12);
+  // Every evaluation counted once: feasible + passed (or judged) alone + rejected.
+  std::uint64_t rejected = 0;
+  for (const auto& [reason, n] : r.rejected) rejected += n;
+  EXPECT_EQ(r.evaluated, r.feasible + r.passed_alone + rejected);
+  // Two threads: the same front.
+  o.threads = 2;
+  expectSameFront(exhaustiveSearch(problem(), small(), o).front, bruteFront(kThree), kThree);
 }
 
 // The catalogue of the reduction's tests: the small one with a gearhead of another ratio and a

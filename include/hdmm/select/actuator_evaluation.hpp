@@ -34,7 +34,8 @@ struct SingleActuatorEvaluation {
 };
 
 // Slot `slot` of `problem` with `parts`; `pi[i]` the inertial parameters of regressor body i
-// (those of the slot's own barrel and rod are replaced by its parts'). The fit and the checks
+// (those of the slot's own bodies, a linear actuator's barrel and rod or a direct one's host and
+// moving body, are replaced by its parts'). The fit and the checks
 // that read only the loads (the gearhead's and the screw's) come first; with
 // `stop_on_load_failure`, one of them failing ends the evaluation there (it cannot pass).
 SingleActuatorEvaluation evaluateActuator(const SelectionProblem& problem, std::size_t slot,
@@ -71,8 +72,8 @@ LoadCheckBound loadCheckBound(const SelectionProblem& problem, std::size_t slot,
                               const EmlaParts& parts, const OtherBodiesRange& range,
                               ActuatorWorkspace& workspace);
 
-// The inertial parameters of slot `slot`'s barrel and rod with `parts` written into pi (sized to
-// the regressor's bodies); nothing for a direct actuator.
+// The inertial parameters of slot `slot`'s bodies with `parts` written into pi (sized to the
+// regressor's bodies): setSlotParameters of candidate.hpp.
 void setSlotParameters(const SelectionProblem& problem, std::size_t slot, const EmlaParts& parts,
                        std::vector<InertialParameters>& pi);
 
@@ -85,7 +86,7 @@ void setSlotParameters(const SelectionProblem& problem, std::size_t slot, const 
 //                mix's (mix_energy_J); dc_power_sum_W, when not null, gets its DC power added.
 ActuatorEvaluation partsOnSlot(const SelectionProblem& problem, std::size_t slot,
                                const EmlaParts& parts);
-// The slot's barrel and rod bodies of `e` into pi (nothing for a direct actuator).
+// The slot's bodies of `e` into pi.
 void setSlotParameters(const SelectionProblem& problem, std::size_t slot,
                        const ActuatorEvaluation& e, std::vector<InertialParameters>& pi);
 void checkLoads(const SelectionProblem& problem, std::size_t slot, const study::AffineLoads& loads,

@@ -13,10 +13,11 @@
 //      speed) depend on one actuator's option alone and on the motion, so an option that fails
 //      one fails in every machine: it is pruned before any load is computed.
 //   2. Coupling groups: actuator a's loads depend on the option of actuator b only when b's
-//      barrel or rod loads a (a non-empty regressor block Y[body][a]). The groups are the
-//      connected components of that relation; an actuator's evaluation depends only on the
-//      options of its group, so groups are searched apart.
-//   3. Within a group: a member that no other actuator loads (the tilt) is evaluated alone
+//      barrel or rod (or, direct, the links carrying them) loads a (a non-empty regressor block
+//      Y[body][a]; the telescope's parts, in the boom, load the lift and the tilt). The groups
+//      are the connected components of that relation; an actuator's evaluation depends only on
+//      the options of its group, so groups are searched apart.
+//   3. Within a group: a member that no other actuator loads (the telescope) is evaluated alone
 //      first, and only its options that pass are paired. In a group of two (lift and tilt) the
 //      other member sees the self-contained one only through its bodies' inertial parameters,
 //      which many options share (the body model does not read the ratio or the lead): it is
@@ -107,6 +108,9 @@ struct ExhaustiveResult {
     // self-contained one (`bodies` of them) instead of once per pair.
     bool reduced = false;
     std::size_t bodies = 0;
+    // The context fixed point of a group of three (lift, tilt, telescope; step 3): `bodies`
+    // counts the telescope's classes of equal bodies, `contexts` those solved in full.
+    std::size_t contexts = 0;
     std::size_t iterations = 0;   // of the fixed point
     bool converged = true;        // the fixed point's contexts stopped changing
     bool closest_exact = true;    // the closest pass ended within closest_limit
@@ -138,8 +142,9 @@ struct ExhaustiveResult {
 ExhaustiveResult exhaustiveSearch(const SelectionProblem& problem, const Catalogue& catalogue,
                                   const ExhaustiveOptions& options = {});
 
-// loads[a]: the actuators whose bodies (barrel or rod) load actuator a, from the regressor's
-// non-empty blocks, a itself included when its own bodies load it.
+// loads[a]: the actuators whose bodies (barrel or rod, or a direct actuator's host and moving
+// body) load actuator a, from the regressor's non-empty blocks, a itself included when its own
+// bodies load it.
 std::vector<std::vector<int>> bodyLoadDependencies(const SelectionProblem& problem);
 
 // The coupling groups of step 2, each in actuator order, ordered by their first actuator.
