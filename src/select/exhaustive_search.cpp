@@ -1023,7 +1023,7 @@ class Search {
     for (std::size_t it = 1; it <= o_.max_iterations; ++it) {
       g.iterations = it;
       // Deviations of t: the (r, s) pairs of the front and the ranked with the classes of t's own
-    // front and of those on the front.
+      // front and of those on the front.
       std::set<std::size_t> probe = own_front;
       for (const std::size_t c : classesOn()) probe.insert(c);
       std::vector<std::tuple<std::size_t, std::size_t, std::size_t>> jobs;
@@ -1145,10 +1145,83 @@ class Search {
   // closest found can be closer; evaluate those the first pass left out. Each list in ascending
   // bound, the members with bounds (judged alone, or screened out) outermost, so that the
   // closest tightens early and the rest is skipped unevaluated.
+  // A member that others load: each option's bound raised to the highest utilisation of its
+  // load checks on the range of every option of the others (loadCheckBound over the sum of the
+  // per-member ranges, which holds every machine's term; the margins add up too), a lower bound
+  // of its binding utilisation in every combination.
+  void loadBounds(const std::vector<int>& members, std::vector<std::vector<Candidate>>& all) {
+    for (std::size_t m = 0; m < members.size(); ++m) {
+      const auto slot = static_cast<std::size_t>(members[m]);
+      if (selfContained(members[m])) continue;
+      OtherBodiesRange range;
+      for (std::size_t b = 0; b < members.size(); ++b) {
+        const std::vector<int>& from = loads_[slot];
+        if (b == m || std::find(from.begin(), from.end(), members[b]) == from.end()) continue;
+        // b's distinct parameter sets.
+        std::set<std::vector<std::uint64_t>> seen;
+        std::vector<std::vector<InertialParameters>> sets;
+        for (const Candidate& c : all[b]) {
+          std::vector<InertialParameters> pi(P_.regressor.bodies.size(),
+                                             InertialParameters::Zero());
+          setSlotParameters(P_, static_cast<std::size_t>(members[b]),
+                            catalogueParts(cat_, decode(c.opt)), pi);
+          std::vector<std::uint64_t> key;
+          for (const InertialParameters& x : pi)
+            for (Eigen::Index i = 0; i < x.size(); ++i) {
+              std::uint64_t bits = 0;
+              std::memcpy(&bits, &x(i), sizeof bits);
+              key.push_back(bits);
+            }
+          if (seen.insert(std::move(key)).second) sets.push_back(std::move(pi));
+        }
+        const OtherBodiesRange r = otherBodiesRange(P_, slot, sets);
+        if (range.lo_N.empty()) {
+          range = r;
+          continue;
+        }
+        for (std::size_t i = 0; i < r.lo_N.size(); ++i) {
+          range.lo_N[i] += r.lo_N[i];
+          range.hi_N[i] += r.hi_N[i];
+          range.magnitude_N[i] += r.magnitude_N[i];
+        }
+      }
+      if (range.lo_N.empty()) continue;
+      parallelFor(all[m].size(), [&](Worker& w, std::uint64_t begin, std::uint64_t end) {
+        for (std::uint64_t j = begin; j < end; ++j) {
+          if (w.checks) checkCancelled(o_.check);
+          if (stop_) throw Stopped{};
+          Candidate& c = all[m][j];
+          const LoadCheckBound bound =
+              loadCheckBound(P_, slot, catalogueParts(cat_, decode(c.opt)), range, w.single);
+          c.bound = std::max(c.bound, finiteOrInf(bound.binding_utilisation_percent));
+        }
+      });
+    }
+  }
+
+  // The load checks of a combination's members that others load, on its exact loads (a range
+  // of one machine: loadCheckBound, no EMLA chain): one at or above `u` puts the combination's
+  // binding utilisation there too.
+  bool loadsAtOrAbove(Worker& w, const std::vector<int>& members, const Options& opt, double u) {
+    std::vector<InertialParameters> pi(P_.regressor.bodies.size(), InertialParameters::Zero());
+    for (std::size_t m = 0; m < members.size(); ++m)
+      setSlotParameters(P_, static_cast<std::size_t>(members[m]),
+                        catalogueParts(cat_, decode(opt[m])), pi);
+    for (std::size_t m = 0; m < members.size(); ++m) {
+      if (selfContained(members[m])) continue;
+      const auto slot = static_cast<std::size_t>(members[m]);
+      const LoadCheckBound bound = loadCheckBound(P_, slot, catalogueParts(cat_, decode(opt[m])),
+                                                  otherBodiesRange(P_, slot, {pi}), w.single);
+      if (finiteOrInf(bound.binding_utilisation_percent) >= u) return true;
+    }
+    return false;
+  }
+
   void closestPass(GroupState& g, std::vector<std::vector<Candidate>> all) {
     const std::size_t k = all.size();
     for (const auto& l : all)
       if (l.empty()) return;
+    loadBounds(g.members, all);
     const auto byBound = [](const Candidate& x, const Candidate& y) { return x.bound < y.bound; };
     if (!g.has_closest) {  // nothing paired yet: start from the lowest bounds
       Options seed(k);
@@ -1194,7 +1267,7 @@ class Search {
             first = first && c.first;
             below = below && c.bound < best;
           }
-          if (below && !first && opt != seen) {
+          if (below && !first && opt != seen && !loadsAtOrAbove(w, g.members, opt, best)) {
             if (++spent > o_.closest_limit) {
               cut = true;
               return;
