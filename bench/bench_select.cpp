@@ -124,7 +124,7 @@ void BM_ExhaustiveSample(benchmark::State& state) {
   const auto plan = hdmm::selection::exhaustiveSearch(s.problem, sampleCatalogue(), o);
   double joint = 0;  // with the closest pass's limit where nothing passed alone
   for (const auto& g : plan.groups)
-    joint += g.paired > 0 ? g.paired : static_cast<double>(o.closest_limit);
+    if (g.joint) joint += g.paired > 0 ? g.paired : static_cast<double>(o.closest_limit);
   const auto t0 = std::chrono::steady_clock::now();
   benchmark::DoNotOptimize(hdmm::selection::evaluateCandidate(s.problem, s.catalogue, s.design));
   const double candidate_s =
@@ -155,10 +155,12 @@ void BM_ExhaustiveSample(benchmark::State& state) {
 BENCHMARK(BM_ExhaustiveSample)->Unit(benchmark::kSecond)->Iterations(1);
 
 // The same search with the EMLAs sized for the strokes the duty uses (`stroke: duty`, as
-// configs/xs031.yaml selects), where screening leaves thousands of lift options: the lift and
-// tilt pairs reduced by the tilt's distinct bodies (docs/method.md §8.6). Counters: the options
-// after screening, the tilt's options that pass alone and their distinct bodies, the lift
-// evaluations (one per lift option and tilt body), the evaluations in all, the feasible designs
+// configs/xs031.yaml selects), where screening leaves thousands of lift options. The telescope's
+// parts load the lift and the tilt: one group of three, a fixed point over the telescope's body
+// classes, each solved with the lift and tilt pairs reduced by the tilt's distinct bodies
+// (docs/method.md §8.6). Counters: the options after screening, the evaluations that passed
+// alone (the telescope's, the tilt's per class solved), the telescope's classes and those solved,
+// the iterations and whether they converged, the evaluations in all, the feasible designs found
 // and the front; cpu_s is the process's CPU time (both threads), the real time the benchmark's.
 // The reference problem as configs/xs031.yaml sets it: the EMLAs sized for the duty's strokes.
 const hdmm::selection::SelectionProblem& dutyProblem() {
@@ -189,9 +191,11 @@ void BM_ExhaustiveSampleDuty(benchmark::State& state) {
     state.counters["screened_" + std::to_string(a)] = static_cast<double>(r.screened[a]);
   const auto& g = r.groups.at(0);
   state.counters["passed_alone"] = static_cast<double>(r.passed_alone);
-  state.counters["pairs"] = g.paired;
-  state.counters["tilt_bodies"] = static_cast<double>(g.bodies);
-  state.counters["reduced"] = g.reduced ? 1 : 0;
+  state.counters["joint"] = g.joint ? 1 : 0;
+  state.counters["telescope_classes"] = static_cast<double>(g.bodies);
+  state.counters["contexts"] = static_cast<double>(g.contexts);
+  state.counters["iterations"] = static_cast<double>(g.iterations);
+  state.counters["converged"] = g.converged ? 1 : 0;
   state.counters["evaluated"] = static_cast<double>(r.evaluated);
   state.counters["feasible_designs"] = r.feasible_designs;
   state.counters["front"] = static_cast<double>(r.front.size());
