@@ -63,6 +63,7 @@ void printSelection(const io::SelectionReport& r) {
       r.method.c_str(), r.evaluated, shown(r.candidates, "%.4g").c_str(),
       shown(r.feasible, "%.0f").c_str(), shown(r.payload_kg, "%g").c_str(),
       shown(r.required_life_h, "%g").c_str());
+  for (const std::string& note : r.search_notes) std::printf("search: %s\n", note.c_str());
   if (!r.rejected.empty()) {
     std::printf("rejected, by binding reason:\n");
     for (const auto& [reason, count] : r.rejected)
@@ -207,6 +208,8 @@ int runSelect(const SelectArgs& args) {
   report.rejected = std::move(found.rejected);
   report.designs = std::move(found.designs);
   report.closest = std::move(found.closest);
+  report.exact = found.exact;
+  report.search_notes = std::move(found.search_notes);
   for (std::size_t i = 0; i < report.designs.size(); ++i)
     if (report.designs[i].on_front) report.designs[i].config_file = designFileName(i + 1);
 

@@ -56,6 +56,25 @@ SearchOutcome exhaustive(const selection::SelectionProblem& problem,
       out.designs.push_back({f.evaluation, true, ""});
   if (out.designs.empty() && r.has_closest)
     out.closest = io::SelectedDesign{r.closest.evaluation, false, ""};
+  out.exact = r.closest_exact;
+  for (const selection::ExhaustiveResult::Group& g : r.groups) {
+    std::string names;
+    for (const int a : g.actuators)
+      names += (names.empty() ? "" : ", ") + problem.slots[static_cast<std::size_t>(a)].base.name;
+    if (!g.joint) {
+      std::string note = names + ": a fixed point (not proven exact), ";
+      if (g.contexts > 0)
+        note += std::to_string(g.contexts) + " of " + std::to_string(g.bodies) +
+                " body classes of the self-contained member solved, ";
+      note += (g.converged ? "converged after " : "not converged in ") +
+              std::to_string(g.iterations) + " iterations";
+      out.search_notes.push_back(std::move(note));
+    }
+    if (!g.closest_exact)
+      out.search_notes.push_back(names +
+                                 ": the closest pass reached its limit; the closest is "
+                                 "the best found");
+  }
   return out;
 }
 

@@ -23,6 +23,8 @@ struct SearchOutcome {
   std::vector<std::pair<std::string, std::size_t>> rejected;  // largest count first
   std::vector<io::SelectedDesign> designs;                    // ranked
   std::optional<io::SelectedDesign> closest;
+  bool exact = false;                     // the exhaustive search's, with nothing below
+  std::vector<std::string> search_notes;  // why not exact
   // Parts made by the search (NSGA-II's continuous variables), which the designs point to.
   std::shared_ptr<const void> owned_parts;
 };

@@ -132,6 +132,8 @@ void writeSelectionJson(std::ostream& out, const SelectionReport& r) {
     rejected.push_back({{"reason", reason}, {"candidates", count}});
   j["rejected"] = rejected;
   j["search_s"] = r.search_s;
+  j["exact"] = r.exact;
+  j["search_notes"] = r.search_notes;
   ordered_json designs = ordered_json::array();
   for (std::size_t i = 0; i < r.designs.size(); ++i)
     designs.push_back(designJson(r.designs[i], i + 1));

@@ -1131,6 +1131,12 @@ class Search {
       else
         fixedPoint(g, lists);
       if (stats.joint && g.front.empty()) closestPass(g, all);
+      if (!stats.joint && roles && g.front.empty()) {
+        // The fixed point evaluated only some of the pairs: the closest pass may take any.
+        for (const std::size_t m : {roles->r, roles->s})
+          for (Candidate& c : all[m]) c.first = false;
+        closestPass(g, all);
+      }
     }
     stats.evaluated = g.evaluated;
     stats.feasible = g.feasible;

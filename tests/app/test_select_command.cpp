@@ -71,6 +71,9 @@ TEST(SelectCommand, WritesTheFrontAndRunReproducesItsFirstDesign) {
   EXPECT_NE(r.out.find("verdict: feasible"), std::string::npos) << r.out;
   const json s = readJson(out / "selection.json");
   ASSERT_FALSE(s["designs"].empty());
+  // The small catalogue's one group is enumerated jointly: exact, nothing to note.
+  EXPECT_TRUE(s["exact"].get<bool>());
+  EXPECT_TRUE(s["search_notes"].empty());
   // At most the 8 kept, and the rest of the front.
   std::size_t front = 0;
   for (const json& d : s["designs"]) front += d["on_front"].get<bool>();
@@ -128,6 +131,7 @@ TEST(SelectCommand, Nsga2WritesItsFrontWithEveryEvaluationAccounted) {
   ASSERT_EQ(r.exit_code, 0) << r.err << r.out;
   const json s = readJson(out / "selection.json");
   EXPECT_EQ(s["method"], "nsga2");
+  EXPECT_FALSE(s["exact"].get<bool>());
   ASSERT_FALSE(s["designs"].empty());
   std::size_t rejected = 0;
   for (const json& x : s["rejected"]) rejected += x["candidates"].get<std::size_t>();

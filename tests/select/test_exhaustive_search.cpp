@@ -572,6 +572,27 @@ TEST(ExhaustiveSearch, NamesTheClosestWhenNothingIsFeasible) {
     EXPECT_NE(r.closest.evaluation.binding.find("screw L10 life"), std::string::npos);
     EXPECT_TRUE(r.closest_exact);
   }
+  // The group as a fixed point (joint_limit 0) where the telescope passes alone but no lift
+  // option fits (mounts 0.1 m apart): its closest pass may take any pair, and finds the brute
+  // force's closest; the result says that it is a fixed point.
+  SelectionProblem q = selectionProblem(ref().in.model, shortMotion(), ref().in.emlas, 100.0, 1e4);
+  q.slots[0].pin_length_at_zero_m = 0.1;
+  const std::vector<Brute> unfit = bruteForce(q, tiny, all);
+  const Brute* nearest = &unfit.front();
+  for (const Brute& b : unfit) {
+    EXPECT_FALSE(b.feasible);
+    if (b.binding_u < nearest->binding_u) nearest = &b;
+  }
+  ExhaustiveOptions fixed;
+  fixed.joint_limit = 0;
+  const ExhaustiveResult f = exhaustiveSearch(q, tiny, fixed);
+  ASSERT_EQ(f.groups.size(), 1u);
+  EXPECT_FALSE(f.groups[0].joint);
+  EXPECT_GT(f.passed_alone, 0u);
+  ASSERT_TRUE(f.has_closest);
+  EXPECT_LT(relative(f.closest.evaluation.binding_utilisation_percent, nearest->binding_u), 1e-12);
+  EXPECT_EQ(f.closest.evaluation.binding, nearest->binding);
+  EXPECT_FALSE(f.closest_exact);
   // A closest pass cut short says so.
   ExhaustiveOptions cut;
   cut.closest_limit = 0;

@@ -33,6 +33,10 @@ struct SelectionReport {
   std::vector<SelectedDesign> designs;                        // feasible, best first
   std::optional<SelectedDesign> closest;  // when none is feasible: the lowest binding use
   double search_s = 0;
+  // The exhaustive search's front and closest are the whole space's (false: NSGA-II, or a
+  // fixed point, or a closest pass cut short, said in `search_notes`).
+  bool exact = false;
+  std::vector<std::string> search_notes;
 };
 
 // The designs (all, or only those on the front), a row each: rank, front, the four objectives,
