@@ -24,8 +24,12 @@
 //      evaluated once per distinct body (evaluateActuator), its load checks before its chain,
 //      and the pairs combined from the two parts. Otherwise the joint enumeration of the
 //      product of the options when it is at most `joint_limit`; otherwise a fixed-point
-//      iteration (not proven exact; see ExhaustiveResult::Group::converged and the test against
-//      the joint enumeration).
+//      iteration (not proven exact; see ExhaustiveResult::Group::converged and the tests against
+//      the joint enumeration). In a group of three (lift, tilt, telescope: the telescope's parts
+//      in the boom load the lift and the tilt) the fixed point is over the telescope's body
+//      classes: given one, the lift and tilt are the reduced pair above, exact; the classes
+//      solved are those that come on the front, the front's pairs probed with the classes of
+//      the telescope's own front and best alone.
 //   4. Across groups: energy, mass and price add up over actuators, so a group's combination
 //      strictly dominated by another of the same group is strictly dominated in every machine and
 //      is dropped; the front is the non-dominated set of the product of the groups' fronts. The
@@ -89,9 +93,9 @@ struct ExhaustiveResult {
   // The best feasible designs, at most `keep`, best first: by their objectives compared
   // lexicographically (the first objective, then the next on a tie), then by choice.
   std::vector<Design> ranked;
-  // The design with the lowest binding utilisation of all (feasible or not; of those evaluated
-  // in a fixed-point group); when nothing is feasible, the closest and what it misses
-  // (evaluation.binding). has_closest is false only when nothing was evaluated (an empty
+  // The design with the lowest binding utilisation of all (feasible or not; in a generic
+  // fixed-point group, of those evaluated); when nothing is feasible, the closest and what it
+  // misses (evaluation.binding). has_closest is false only when nothing was evaluated (an empty
   // catalogue, or a plan).
   bool has_closest = false;
   Design closest;
@@ -105,7 +109,8 @@ struct ExhaustiveResult {
     double paired = 0;
     bool joint = true;  // enumerated jointly (paired <= joint_limit); false: a fixed point
     // Reduced by bodies (step 3): the dependent member evaluated once per distinct body of the
-    // self-contained one (`bodies` of them) instead of once per pair.
+    // self-contained one (`bodies` of them) instead of once per pair. In the fixed point of a
+    // group of three, `bodies` counts the self-contained member's classes.
     bool reduced = false;
     std::size_t bodies = 0;
     // The context fixed point of a group of three (lift, tilt, telescope; step 3): `bodies`
