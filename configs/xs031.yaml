@@ -219,9 +219,11 @@ battery:
 # for every actuator, checked at the study's largest payload (200 kg). The source's mounts were
 # made for hydraulic cylinders (0.83 m retracted for 0.59 m of stroke); an EMLA of catalogue
 # parts at the tilt's full stroke does not fit them (README, "Choosing actuators"), so the EMLAs
-# are sized for the strokes the duty uses. The exhaustive search is exact: the sample catalogue's
-# product is 9.5e12 machine designs, about 200,000 of them evaluated (docs/method.md §8.6), 9 s
-# on 2 cores; --search nsga2 runs NSGA-II instead (the section below).
+# are sized for the strokes the duty uses. The sample catalogue's product is 9.5e12 machine
+# designs; the telescope's parts in the boom couple all three actuators, so the exhaustive search
+# is a fixed point over the telescope's body classes (not proven exact; docs/method.md §8.6),
+# about 1.9 million evaluations, 37 to 63 s on 2 cores; --search nsga2 runs NSGA-II instead (the
+# section below).
 selection:
   required_life_h: 10000         # screw L10 service life asked
   stroke: duty                   # or machine: the mechanism's whole usable stroke range
