@@ -404,6 +404,27 @@ TEST(ExhaustiveSearch, ContextFixedPointReachesTheBruteForceFront) {
   expectSameFront(exhaustiveSearch(problem(), small(), o).front, bruteFront(kThree), kThree);
 }
 
+// The context fixed point with the energy per shift at a payload mix (each part's mix energy
+// summed over the three actuators, then the battery's affine map) and the mass: its front is the
+// brute force's.
+TEST(ExhaustiveSearch, ContextFixedPointWithTheShiftEnergy) {
+  SelectionProblem p = problem();
+  p.payload_mix = {{40.0, 0.25}, {100.0, 0.75}};
+  const std::vector<Brute> designs = bruteForce(p, small(), screenedOptions(p, small()));
+  const std::vector<Objective> objectives = {Objective::ShiftEnergy, Objective::Mass};
+  ExhaustiveOptions o;
+  o.objectives = objectives;
+  o.joint_limit = 0;
+  const ExhaustiveResult r = exhaustiveSearch(p, small(), o);
+  ASSERT_EQ(r.groups.size(), 1u);
+  EXPECT_FALSE(r.groups[0].joint);
+  EXPECT_GE(r.groups[0].contexts, 1u);
+  EXPECT_TRUE(r.groups[0].converged);
+  const auto expected = frontOf(designs, objectives);
+  ASSERT_GT(expected.size(), 1u);
+  expectSameFront(r.front, expected, objectives);
+}
+
 // The catalogue of the reduction's tests: the small one with a gearhead of another ratio and a
 // screw of another lead (sizes and masses the same), so that tilt options share their bodies.
 Catalogue sharedBodiesCatalogue() {
