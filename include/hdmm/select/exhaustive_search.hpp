@@ -137,7 +137,9 @@ struct ExhaustiveResult {
   // counts.
   std::uint64_t evaluated = 0, feasible = 0, passed_alone = 0;
   // Feasible machine designs: the product of the groups' feasible combinations (a machine is
-  // feasible when each group's part is); of those evaluated where a group is a fixed point.
+  // feasible when each group's part is); of those evaluated where a group is a fixed point,
+  // counted per evaluation (one found by a deviation and again in a class solved later counts
+  // twice).
   double feasible_designs = 0;
   std::map<std::string, std::uint64_t> rejected;
   std::uint64_t final_evaluations = 0;  // of the designs returned, in full
