@@ -1025,6 +1025,8 @@ class Search {
       // Deviations of t: the (r, s) pairs of the front and the ranked with the classes of t's own
       // front and of those on the front.
       std::set<std::size_t> probe = own_front;
+      if (o_.probe_every_class)
+        for (std::size_t c = 0; c < t_class.size(); ++c) probe.insert(c);
       for (const std::size_t c : classesOn()) probe.insert(c);
       std::vector<std::tuple<std::size_t, std::size_t, std::size_t>> jobs;
       std::vector<const Point*> pairs;

@@ -399,8 +399,10 @@ TEST(ExhaustiveSearch, ContextFixedPointReachesTheBruteForceFront) {
   std::uint64_t rejected = 0;
   for (const auto& [reason, n] : r.rejected) rejected += n;
   EXPECT_EQ(r.evaluated, r.feasible + r.passed_alone + rejected);
-  // Two threads: the same front.
+  // Two threads, and the deviations probing every class: the same front.
   o.threads = 2;
+  expectSameFront(exhaustiveSearch(problem(), small(), o).front, bruteFront(kThree), kThree);
+  o.probe_every_class = true;
   expectSameFront(exhaustiveSearch(problem(), small(), o).front, bruteFront(kThree), kThree);
 }
 

@@ -58,6 +58,11 @@ struct ExhaustiveOptions {
   // point.
   double joint_limit = 1e6;
   std::size_t max_iterations = 20;  // of a fixed point
+  // The fixed point over the telescope's body classes (step 3): its deviations probe the front's
+  // and ranked pairs with every class, not only those of the telescope's own front and best
+  // alone and those on the front (a stronger fixed point, for checking; on the reference problem
+  // about twice the cost).
+  bool probe_every_class = false;
   // At most this many evaluations in the closest pass of a group with nothing feasible (step 5);
   // beyond, the closest is the best found (ExhaustiveResult::closest_exact false).
   std::uint64_t closest_limit = 20000;
