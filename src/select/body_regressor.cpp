@@ -69,29 +69,36 @@ BodyRegressor bodyRegressor(const Model& model, const IkResult& motion,
   return R;
 }
 
+bool actuatorLoadWithBodies(const BodyRegressor& R, const std::vector<InertialParameters>& pi,
+                            std::size_t a, study::AffineLoads& L) {
+  const BodyRegressor::Columns& c = R.columns[a];
+  if (c.source.empty()) return false;  // no body loads it: the base's f0 stays
+  Eigen::VectorXd p(static_cast<Eigen::Index>(c.source.size()));
+  for (std::size_t col = 0; col < c.source.size(); ++col)
+    p(static_cast<Eigen::Index>(col)) =
+        pi[static_cast<std::size_t>(c.source[col].first)](c.source[col].second);
+  const std::vector<double>& base = R.base.f0_N[a];
+  std::vector<double>& f0 = L.f0_N[a];
+  f0.resize(base.size());
+  Eigen::Map<Eigen::VectorXd> out(f0.data(), static_cast<Eigen::Index>(f0.size()));
+  out = Eigen::Map<const Eigen::VectorXd>(base.data(), static_cast<Eigen::Index>(base.size()));
+  out.noalias() += c.Y * p;
+  return true;
+}
+
+void actuatorLoadRates(std::size_t a, study::AffineLoads& L) {
+  emla::sampledRate(L.f0_N[a], L.dt_s, L.f0_rate_N_s[a]);
+  emla::sampledRate(L.f0_rate_N_s[a], L.dt_s, L.f0_rate2_N_s2[a]);
+}
+
 void loadsWithBodies(const BodyRegressor& R, const std::vector<InertialParameters>& pi,
                      study::AffineLoads& L) {
   if (pi.size() != R.bodies.size())
     throw std::invalid_argument("loadsWithBodies: " + std::to_string(pi.size()) +
                                 " parameter vectors for " + std::to_string(R.bodies.size()) +
                                 " bodies");
-  Eigen::VectorXd p;
-  for (std::size_t a = 0; a < R.columns.size(); ++a) {
-    const BodyRegressor::Columns& c = R.columns[a];
-    if (c.source.empty()) continue;  // no body loads it: the base's f0 stays
-    p.resize(static_cast<Eigen::Index>(c.source.size()));
-    for (std::size_t col = 0; col < c.source.size(); ++col)
-      p(static_cast<Eigen::Index>(col)) =
-          pi[static_cast<std::size_t>(c.source[col].first)](c.source[col].second);
-    const std::vector<double>& base = R.base.f0_N[a];
-    std::vector<double>& f0 = L.f0_N[a];
-    f0.resize(base.size());
-    Eigen::Map<Eigen::VectorXd> out(f0.data(), static_cast<Eigen::Index>(f0.size()));
-    out = Eigen::Map<const Eigen::VectorXd>(base.data(), static_cast<Eigen::Index>(base.size()));
-    out.noalias() += c.Y * p;
-    emla::sampledRate(L.f0_N[a], L.dt_s, L.f0_rate_N_s[a]);
-    emla::sampledRate(L.f0_rate_N_s[a], L.dt_s, L.f0_rate2_N_s2[a]);
-  }
+  for (std::size_t a = 0; a < R.columns.size(); ++a)
+    if (actuatorLoadWithBodies(R, pi, a, L)) actuatorLoadRates(a, L);
 }
 
 study::AffineLoads loadsWithBodies(const BodyRegressor& R,

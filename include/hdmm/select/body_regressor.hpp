@@ -52,4 +52,12 @@ study::AffineLoads loadsWithBodies(const BodyRegressor& regressor,
 void loadsWithBodies(const BodyRegressor& regressor, const std::vector<InertialParameters>& pi,
                      study::AffineLoads& loads);
 
+// One actuator's part of it, in two steps, so that checks that read only the force can run
+// before the rates are needed: its f0 series (false, and nothing written, when no body loads
+// it), then the sampled rates of that f0.
+bool actuatorLoadWithBodies(const BodyRegressor& regressor,
+                            const std::vector<InertialParameters>& pi, std::size_t actuator,
+                            study::AffineLoads& loads);
+void actuatorLoadRates(std::size_t actuator, study::AffineLoads& loads);
+
 }  // namespace hdmm::selection
