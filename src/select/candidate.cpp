@@ -62,7 +62,7 @@ std::vector<CheckValue> checksOf(const ActuatorEvaluation& e) {
   if (e.linear) out.push_back({"fit", "fit", e.fit_utilisation_percent, e.fits});
   for (const study::Limit l : study::kLimits) {
     const study::LimitCheck& c = e.sizing.check(l);
-    out.push_back({study::limitName(l), study::limitKey(l), c.utilisation_percent, c.pass});
+    out.push_back({study::limitName(l), study::limitKey(l), c.utilisation_percent, c.pass, true});
   }
   const auto part = [&out](const PartCheck& p) {
     out.push_back({partLimitName(p.limit), partLimitKey(p.limit), p.utilisation_percent, p.pass});

@@ -103,6 +103,7 @@ struct CheckValue {
   const char* key;   // "screw_l10_life"
   double utilisation_percent;
   bool pass;
+  bool from_chain = false;  // one of the sizing's four: computed from the EMLA chain's run
 };
 
 // Every check of one actuator in a fixed order: the fit (linear actuators), the four motor and
