@@ -4,7 +4,6 @@
 #include <cmath>
 #include <limits>
 #include <stdexcept>
-#include <string_view>
 
 #include "hdmm/emla/drivetrain.hpp"
 #include "hdmm/study/sample_lanes.hpp"
@@ -208,42 +207,21 @@ SingleActuatorEvaluation evaluateActuator(const SelectionProblem& P, std::size_t
   w.pi = pi;
   setSlotParameters(P, i, e, w.pi);
 
-  // loadsWithBodies for this actuator alone: f0 = base + Y p over its columns, and its rates.
+  // loadsWithBodies for this actuator alone; its rates only if the chain runs.
   const auto a = static_cast<std::size_t>(slot.actuator);
-  const BodyRegressor& R = P.regressor;
   study::AffineLoads& loads = w.loads;
-  const BodyRegressor::Columns& c = R.columns[a];
-  if (!c.source.empty()) {
-    w.p.resize(static_cast<Eigen::Index>(c.source.size()));
-    for (std::size_t col = 0; col < c.source.size(); ++col)
-      w.p(static_cast<Eigen::Index>(col)) =
-          w.pi[static_cast<std::size_t>(c.source[col].first)](c.source[col].second);
-    const std::vector<double>& base = R.base.f0_N[a];
-    std::vector<double>& f0 = loads.f0_N[a];
-    f0.resize(base.size());
-    Eigen::Map<Eigen::VectorXd> f(f0.data(), static_cast<Eigen::Index>(f0.size()));
-    f = Eigen::Map<const Eigen::VectorXd>(base.data(), static_cast<Eigen::Index>(base.size()));
-    f.noalias() += c.Y * w.p;
-  }
+  const bool loaded = actuatorLoadWithBodies(P.regressor, w.pi, a, loads);
 
   // The part checks read the force, speed and stroke only: first, so that a failure can stop.
   checkLoads(P, i, loads, w.force_N, e);
   out.complete = !(stop_on_load_failure && !(e.fits && e.gearhead.pass() && e.screw.pass()));
   if (out.complete) {
-    if (!c.source.empty()) {
-      emla::sampledRate(loads.f0_N[a], loads.dt_s, loads.f0_rate_N_s[a]);
-      emla::sampledRate(loads.f0_rate_N_s[a], loads.dt_s, loads.f0_rate2_N_s2[a]);
-    }
+    if (loaded) actuatorLoadRates(a, loads);
     runChain(P, i, loads, e, nullptr);
   }
 
   for (const CheckValue& check : checksOf(e)) {
-    // Without the chain, the sizing's four are not computed.
-    if (!out.complete &&
-        std::any_of(std::begin(study::kLimits), std::end(study::kLimits), [&check](study::Limit l) {
-          return std::string_view(check.name) == study::limitName(l);
-        }))
-      continue;
+    if (!out.complete && check.from_chain) continue;  // not computed without the chain
     considerBinding(e.emla.name, check.name, check.utilisation_percent, out.binding,
                     out.binding_utilisation_percent);
   }

@@ -18,7 +18,6 @@ struct ActuatorWorkspace {
   std::uint64_t problem = 0;  // SelectionProblem::id of `loads`
   study::AffineLoads loads;
   std::vector<InertialParameters> pi;
-  Eigen::VectorXd p;
   std::vector<double> force_N;
 };
 
