@@ -213,6 +213,10 @@ void insertRanked(std::vector<Point>& ranked, const Point& p, std::size_t keep) 
   if (ranked.size() > keep) ranked.pop_back();
 }
 
+AdditiveParts additiveParts(const ActuatorEvaluation& e) {
+  return {e.summary.energy_J, e.mass_kg, e.price_EUR, e.mix_energy_J};
+}
+
 // An objective that sums over the actuators, from their parts summed in actuator order as
 // evaluateCandidate sums them (the energy per shift is affine in the mix energies' sum).
 std::size_t partIndex(Objective o) {
@@ -384,8 +388,7 @@ class Search {
     const CandidateEvaluation c = evaluateOn(w, g.members, opt);
     Point p;
     p.opt = opt;
-    for (const ActuatorEvaluation& e : c.actuators)
-      p.parts.push_back({e.summary.energy_J, e.mass_kg, e.price_EUR, e.mix_energy_J});
+    for (const ActuatorEvaluation& e : c.actuators) p.parts.push_back(additiveParts(e));
     // Sums in actuator order, as evaluateCandidate's (the whole machine's are then equal).
     for (const Objective o : o_.objectives) {
       double v = 0;
@@ -661,8 +664,7 @@ class Search {
       out.pass = e.evaluation.pass();
       out.complete = e.complete;
       out.u = e.binding_utilisation_percent;
-      out.parts = {e.evaluation.summary.energy_J, e.evaluation.mass_kg, e.evaluation.price_EUR,
-                   e.evaluation.mix_energy_J};
+      out.parts = additiveParts(e.evaluation);
       out.binding = e.binding;
     };
     // f(worker, j) for j in [0, n), in chunks dealt out on demand (the costs are uneven).
@@ -830,8 +832,7 @@ class Search {
         parallelFor(options.size(), [&](Worker& w, std::uint64_t begin, std::uint64_t end) {
           for (std::uint64_t j = begin; j < end; ++j) {
             const CandidateEvaluation c = evaluateOn(w, alone, {options[j]});
-            const ActuatorEvaluation& e = c.actuators.front();
-            alone_parts[m][j] = {e.summary.energy_J, e.mass_kg, e.price_EUR, e.mix_energy_J};
+            alone_parts[m][j] = additiveParts(c.actuators.front());
             all[m][j].bound = c.binding_utilisation_percent;
             all[m][j].first = c.feasible();
             if (c.feasible())
