@@ -60,13 +60,13 @@ class SampleLanes {
     SampleLanesRun out{MetricSummary<double>{}, ChainPeaks(p_)};
     if (n_ == 0) return out;
     const std::size_t blocks = (n_ + kLanes - 1) / kLanes;
-    mechanical(0, window_[0]);
+    mechanical(0);
     Lanes before_id = window_[0].i_d_A, before_iq = window_[0].i_q_A;  // lane 7: unused at 0
     for (std::size_t b = 0; b < blocks; ++b) {
       emla::EmlaSample<Lanes>& here = window_[b & 1];
       emla::EmlaSample<Lanes>& ahead = window_[(b + 1) & 1];
       const Lanes id = here.i_d_A, iq = here.i_q_A;
-      if (b + 1 < blocks) mechanical(b + 1, ahead);
+      if (b + 1 < blocks) mechanical(b + 1);
       step(b, here, before_id, before_iq, b + 1 < blocks ? &ahead : nullptr, dc_sum);
       before_id = id;
       before_iq = iq;
@@ -76,15 +76,18 @@ class SampleLanes {
   }
 
  private:
-  HDMM_FLATTEN void mechanical(std::size_t b, emla::EmlaSample<Lanes>& out) const {
+  // Block b's load point and mechanical side into its slot of the window (b & 1); its force and
+  // speed are kept beside it for step().
+  HDMM_FLATTEN void mechanical(std::size_t b) {
     const std::size_t k0 = b * kLanes;
     const Lanes m(m_);
+    force_[b & 1] = lanesAt(L_.f0_N[a_], k0) + m * lanesAt(L_.f1_N_kg[a_], k0);
+    speed_[b & 1] = lanesAt(L_.speed_m_s[a_], k0);
     const emla::LoadPoint<Lanes> load{
-        lanesAt(L_.f0_N[a_], k0) + m * lanesAt(L_.f1_N_kg[a_], k0), lanesAt(L_.speed_m_s[a_], k0),
-        lanesAt(L_.accel_m_s2[a_], k0),
+        force_[b & 1], speed_[b & 1], lanesAt(L_.accel_m_s2[a_], k0),
         lanesAt(L_.f0_rate_N_s[a_], k0) + m * lanesAt(L_.f1_rate_N_s_kg[a_], k0),
         lanesAt(L_.f0_rate2_N_s2[a_], k0) + m * lanesAt(L_.f1_rate2_N_s2_kg[a_], k0)};
-    emla::mechanicalSide(p_, c_, load, out);
+    emla::mechanicalSide(p_, c_, load, window_[b & 1]);
   }
 
   HDMM_FLATTEN void step(std::size_t b, emla::EmlaSample<Lanes>& here, const Lanes& before_id,
@@ -111,9 +114,7 @@ class SampleLanes {
       diq = select(last, emla::oneSidedRate(prev_iq, iq, inv_dt_), diq);
     }
     emla::electricalSide(p_, c_, eo_, did, diq, here);
-    const Lanes m(m_);
-    const Lanes force = lanesAt(L_.f0_N[a_], k0) + m * lanesAt(L_.f1_N_kg[a_], k0);
-    const Lanes speed = lanesAt(L_.speed_m_s[a_], k0);
+    const Lanes &force = force_[b & 1], &speed = speed_[b & 1];
     const MetricSample<Lanes> x =
         metricSample<Lanes, Lanes>(here, force, speed, Lanes(threshold_), L_.dt_s, nullptr);
 
@@ -168,6 +169,7 @@ class SampleLanes {
   std::size_t n_;
   double inv_dt_, threshold_ = 0;
   emla::EmlaSample<Lanes> window_[2];
+  Lanes force_[2], speed_[2];  // of the window's blocks
   Lanes peak_force_ = 0.0, peak_power_ = 0.0, peak_speed_ = 0.0;
   LaneInts peak_force_at_ = 0;
   Lanes sum_f2_ = 0.0, weighted_ = 0.0, weight_ = 0.0, battery_ = 0.0;
