@@ -74,9 +74,10 @@ void BM_CandidateDirectRoute(benchmark::State& state) {
     }
     emlas.push_back(c.actuators[i].emla);
   }
-  for (auto _ : state) {
+  for (auto _ : state) {  // the direct route: inverse kinematics, RNEA, the EMLA chain
+    const hdmm::IkResult motion = hdmm::solveInverseKinematics(model, *s.in.trajectory, s.in.ik);
     auto runs = hdmm::study::runActuatorsDirect<double>(
-        model, s.motion, emlas, 200.0, s.problem.emla_options, s.problem.metric_options);
+        model, motion, emlas, 200.0, s.problem.emla_options, s.problem.metric_options);
     benchmark::DoNotOptimize(runs.data());
   }
 }

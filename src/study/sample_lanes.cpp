@@ -133,7 +133,7 @@ class SampleLanes {
     if (b == 0) first_battery_ = here.battery_power_W[0];
     if (k0 + kLanes >= n_) last_battery_ = here.battery_power_W[static_cast<int>(n_ - 1 - k0)];
     current_.add(here.current_A, lb, p_.motor.peak_current_A);
-    voltage_.add(here.voltage_V, lb, p_.voltageLimit_V());
+    voltage_.add(here.voltage_V, lb, c_.voltage_limit_V);
     if (dc_sum) {
       const std::size_t count = std::min<std::size_t>(kLanes, n_ - k0);
       for (std::size_t l = 0; l < count; ++l)

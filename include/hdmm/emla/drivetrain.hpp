@@ -115,8 +115,11 @@ template <class S>
 void sampledRate(const std::vector<S>& x, double dt, std::vector<S>& d) {
   const std::size_t n = x.size();
   const double inv_dt = 1.0 / dt;
-  d.assign(n, S(0));
-  if (n < 2) return;
+  if (n < 2) {
+    d.assign(n, S(0));
+    return;
+  }
+  d.resize(n);  // every entry is written below: no pass of zeros first
   for (std::size_t k = 1; k + 1 < n; ++k) d[k] = centralRate(x[k - 1], x[k + 1], inv_dt);
   d[0] = oneSidedRate(x[0], x[1], inv_dt);
   d[n - 1] = oneSidedRate(x[n - 2], x[n - 1], inv_dt);
