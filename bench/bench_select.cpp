@@ -1,12 +1,12 @@
 // The selection's costs on the reference duty (8 pi s at 1 kHz, three EMLAs, the small test
 // catalogue's reference parts) at 200 kg: building the regressor of the six actuator bodies
 // (the lift's and tilt's barrels and rods, the boom and the extension) once per motion, one
-// whole-machine candidate through it, and the direct route for the same design (inverse dynamics at
-// every sample for a model holding the candidate's bodies, then the EMLA chain on stored series),
-// for the ratio. Issue 13's goal: <= 2 ms per candidate and >= 50x below the direct route. NSGA-II
-// over the sample catalogue (population 64, 100 generations, on pagmo's threads, at the duty's
-// strokes as configs/xs031.yaml; 10 generations beside it: the peak heap grows with the population
-// and the bounded cache, not with the designs evaluated).
+// whole-machine candidate through it, and the direct route for the same design (the inverse
+// kinematics, inverse dynamics at every sample for a model holding the candidate's bodies, then
+// the EMLA chain on stored series), for the ratio. Issue 13's goal: <= 2 ms per candidate and >=
+// 50x below the direct route. NSGA-II over the sample catalogue (population 64, 100 generations, on
+// pagmo's threads, at the duty's strokes as configs/xs031.yaml; 10 generations beside it: the peak
+// heap grows with the population and the bounded cache, not with the designs evaluated).
 #include <benchmark/benchmark.h>
 
 #include <chrono>
