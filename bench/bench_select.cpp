@@ -53,8 +53,12 @@ void BM_Candidate(benchmark::State& state) {
     auto c = hdmm::selection::evaluateCandidate(s.problem, s.catalogue, s.design);
     benchmark::DoNotOptimize(c.energy_J);
   }
+  // Summed over the threads (Google Benchmark adds counters across them).
+  state.counters["candidates_per_s"] =
+      benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_Candidate)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Candidate)->Threads(2)->UseRealTime()->Unit(benchmark::kMillisecond);
 
 void BM_CandidateDirectRoute(benchmark::State& state) {
   const Selection& s = selection();
