@@ -14,12 +14,15 @@
 #include <iostream>
 #include <optional>
 #include <thread>
+#include <utility>
+#include <vector>
 
 #include "commands.hpp"
 #include "hdmm/io/efficiency_map_csv.hpp"
 #include "hdmm/io/report_html.hpp"
 #include "hdmm/io/study_figures.hpp"
 #include "hdmm/io/study_output.hpp"
+#include "hdmm/io/study_run.hpp"
 #include "interrupt.hpp"
 #include "output_dir.hpp"
 #include "progress.hpp"
@@ -165,18 +168,15 @@ int runStudy(const RunArgs& args) {
     std::cerr << "error: " << e.what() << '\n';
     return kExitIo;
   }
-  const auto solved = motionOrReport(config, in);
+  auto solved = motionOrReport(config, in);
   if (!solved) return kExitBadInput;
   throwIfInterrupted();
-  const IkResult& motion = *solved;
-  const study::AffineLoads loads = study::affineLoads(in.model, motion);
-  study::SweepOptions sweep_options = in.sweep;
-  sweep_options.threads = args.threads > 0
-                              ? args.threads
-                              : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  const int threads = args.threads > 0
+                          ? args.threads
+                          : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   Progress progress("hdmm run: payload");
-  const study::SweepResult sweep =
-      study::runSweep(in.emlas, loads, sweep_options, [&progress](std::size_t i, std::size_t n) {
+  const io::StudyResults results =
+      io::computeStudy(in, std::move(*solved), threads, [&progress](std::size_t i, std::size_t n) {
         if (interruptSignal()) {
           progress.close();
           throwIfInterrupted();
@@ -184,20 +184,17 @@ int runStudy(const RunArgs& args) {
         progress.update(i, n);
       });
   throwIfInterrupted();
-  io::StudyReport report;
-  report.config_file = config;
+  std::vector<io::InputChecksum> checksums;
   try {
-    report.input_checksums = io::inputChecksums(in);
+    checksums = io::inputChecksums(in);
   } catch (const std::exception& e) {
     std::cerr << "error: " << e.what() << '\n';
     return kExitIo;
   }
-  report.inputs = &in;
-  report.motion = &motion;
-  report.sweep = &sweep;
-  report.actuators =
-      study::actuatorSizing(in.emlas, loads, sweep, in.sweep.emla, in.payload_search_limit_kg);
-  report.battery = study::batterySizing(sweep, in.battery);
+  const io::StudyReport report = io::studyReport(in, results, config, std::move(checksums));
+  const IkResult& motion = results.motion;
+  const study::AffineLoads& loads = results.loads;
+  const study::SweepResult& sweep = results.sweep;
   for (const std::string& w : sweep.warnings) std::cerr << "warning: " << w << '\n';
   const int written = commitOrReport([&] {
     StagingDir& dir = *staging;

@@ -13,7 +13,7 @@ build=build-fuzz
 flags="-O2 -g -DNDEBUG"
 if [[ "${FUZZ_ASSERTIONS:-0}" == 1 ]]; then flags="-O2 -g"; build=build-fuzz-assert; fi
 cmake -S . -B "$build" -DCMAKE_CXX_COMPILER=clang++ -DHDMM_FUZZ=ON -DHDMM_BUILD_TESTS=OFF \
-  -DHDMM_BUILD_BENCH=OFF -DHDMM_BUILD_APP=OFF -DHDMM_UNITY=OFF -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+  -DHDMM_BUILD_BENCH=OFF -DHDMM_BUILD_APP=OFF -DHDMM_BUILD_PYTHON=OFF -DHDMM_UNITY=OFF -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="$flags" >/dev/null
 cmake --build "$build" -j"$(nproc)" --target fuzz_config
 mkdir -p "$build/corpus" "$build/artifacts" "$build/tmp"

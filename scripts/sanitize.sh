@@ -9,7 +9,8 @@ bash scripts/install-deps.sh
 build=build-sanitize
 # -O1 -g1 (line tables) without -DNDEBUG: quicker to build on 2 cores; Eigen's and the
 # code's assertions are checked as well.
-cmake -S . -B "$build" -DHDMM_SANITIZE=ON -DHDMM_BUILD_BENCH=OFF \
+# No Python package: a sanitized extension module cannot be loaded by an uninstrumented python.
+cmake -S . -B "$build" -DHDMM_SANITIZE=ON -DHDMM_BUILD_BENCH=OFF -DHDMM_BUILD_PYTHON=OFF \
   -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1" >/dev/null
 cmake --build "$build" -j"$(nproc)"
 reports="$PWD/$build/sanitizer-reports"

@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Builds hdmm and runs every test; also checks the source format. Then the whole test suite
+# Builds hdmm and runs every test (ctest, then pytest on the Python package against the build,
+# tests/python); also checks the source format. Then the whole test suite
 # again under ASan + UBSan (scripts/sanitize.sh, build-sanitize/) and the config loader's
 # fuzzer for 60 s (scripts/fuzz.sh, build-fuzz/). Prints the time of each part.
 set -euo pipefail
@@ -8,6 +9,7 @@ t0=$SECONDS
 bash scripts/build.sh
 git ls-files '*.cpp' '*.hpp' | xargs clang-format --dry-run --Werror
 ctest --test-dir build --output-on-failure -j"$(nproc)"
+PYTHONDONTWRITEBYTECODE=1 PYTHONPATH="$PWD/build/python" /usr/bin/python3 -m pytest -q -p no:cacheprovider tests/python
 t1=$SECONDS
 bash scripts/sanitize.sh
 t2=$SECONDS

@@ -54,6 +54,8 @@ add_library(hdmm
   io/trajectory_config.cpp
   io/emla_config.cpp
   io/study_config.cpp
+  io/study_run.cpp
+  io/config_document.cpp
   io/kinematics_csv.cpp
   io/efficiency_map_csv.cpp
   io/figures.cpp

@@ -84,14 +84,19 @@ void readBattery(const YamlReader& r, study::BatteryOptions& b) {
 
 StudyInputs loadStudy(const std::string& file, const StudySections& sections,
                       const CancellationCheck& check) {
-  const YamlReader root = YamlReader::fromFile(file, check);
+  return loadStudy(YamlReader::fromFile(file, check), "", sections, check);
+}
+
+StudyInputs loadStudy(const YamlReader& root, const std::string& base_dir,
+                      const StudySections& sections, const CancellationCheck& check) {
   root.expectKeys({"machine", "trajectory", "ik", "emla", "study", "battery", "selection"});
   StudyInputs in;
-  in.input_files.push_back(file);
+  in.input_files.push_back(root.file());
   in.model = loadMachine(root.child("machine"));
   checkCancelled(check);
   if (sections.trajectory) {
-    in.trajectory = loadTrajectory(root.child("trajectory"), &in.input_files);
+    in.trajectory_section = root.child("trajectory");
+    in.trajectory = loadTrajectory(*in.trajectory_section, &in.input_files, base_dir);
     checkCancelled(check);
     in.ik = loadIkOptions(root, in.model);
     const double samples = in.trajectory->duration_s() * in.ik.sample_rate_hz;

@@ -73,7 +73,8 @@ std::unique_ptr<Trajectory> loadQuinticSegments(const YamlReader& node) {
 }
 
 std::unique_ptr<Trajectory> loadCsvWaypoints(const YamlReader& node,
-                                             std::vector<std::string>* input_files) {
+                                             std::vector<std::string>* input_files,
+                                             const std::string& base_dir) {
   namespace fs = std::filesystem;
   node.expectKeys({"type", "file", "interpolation"});
   const std::string how =
@@ -84,7 +85,8 @@ std::unique_ptr<Trajectory> loadCsvWaypoints(const YamlReader& node,
                                                   : WaypointInterpolation::Pchip;
   const std::string name = node.text("file");
   fs::path path(name);
-  if (path.is_relative()) path = fs::path(node.file()).parent_path() / path;
+  if (path.is_relative())
+    path = (base_dir.empty() ? fs::path(node.file()).parent_path() : fs::path(base_dir)) / path;
   std::error_code ec;
   if (!fs::is_regular_file(path, ec))
     node.fail("file", "an existing CSV file (looked for '" + path.string() + "')");
@@ -96,7 +98,8 @@ std::unique_ptr<Trajectory> loadCsvWaypoints(const YamlReader& node,
 }  // namespace
 
 std::unique_ptr<Trajectory> loadTrajectory(const YamlReader& node,
-                                           std::vector<std::string>* input_files) {
+                                           std::vector<std::string>* input_files,
+                                           const std::string& base_dir) {
   if (!node.has("type")) {
     // A misspelt "type" gets its suggestion from the union of all keys first.
     node.expectKeys({"type", "centre_m", "u_axis", "v_axis", "radius_start_m", "radius_end_m",
@@ -107,7 +110,7 @@ std::unique_ptr<Trajectory> loadTrajectory(const YamlReader& node,
   try {
     if (type == "spiral") return loadSpiral(node);
     if (type == "quintic_segments") return loadQuinticSegments(node);
-    return loadCsvWaypoints(node, input_files);
+    return loadCsvWaypoints(node, input_files, base_dir);
   } catch (const std::invalid_argument& e) {
     // The checks above should catch everything first; this keeps the one-line format anyway.
     node.failHere("parameters rejected (" + std::string(e.what()) + ")", "valid " + type);

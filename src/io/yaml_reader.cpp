@@ -60,7 +60,11 @@ std::string escaped(const std::string& text) {
   return out;
 }
 
-[[noreturn]] void raise(const std::string& message) { throw ConfigError(escaped(message)); }
+[[noreturn]] void raise(const std::string& message, ConfigErrorParts parts = {}) {
+  for (std::string* piece : {&parts.file, &parts.key, &parts.value, &parts.expected})
+    *piece = escaped(*piece);
+  throw ConfigError(escaped(message), std::move(parts));
+}
 
 std::string shortened(const std::string& text) {
   const std::string e = escaped(text);
@@ -165,6 +169,15 @@ std::string whereIn(const std::string& file, const YAML::Node& n) {
   return whereIn(file, n.Mark());
 }
 
+// "<file>:<line>:<col>: <key>: got <got>, expected <expected>" (no position at a null mark).
+[[noreturn]] void raiseAt(const std::string& file, const YAML::Mark& m, const std::string& key,
+                          const std::string& got, const std::string& expected) {
+  ConfigErrorParts parts{.file = file, .key = key, .value = got, .expected = expected};
+  if (!m.is_null()) parts.line = m.line + 1, parts.column = m.column + 1;
+  raise(whereIn(file, m) + ": " + key + ": got " + got + ", expected " + expected,
+        std::move(parts));
+}
+
 // Keys in a path are shortened like values: a message stays one short line.
 std::string joined(const std::string& path, const std::string& key) {
   return path.empty() ? shortened(key) : path + "." + shortened(key);
@@ -182,9 +195,10 @@ void rejectDuplicateKeys(const YAML::Node& n, const std::string& file, const std
           kv.first.IsScalar() ? kv.first.Scalar() : YamlReader::render(kv.first);
       const auto [it, fresh] = seen.emplace(key, kv.first.Mark());
       if (!fresh)
-        raise(whereIn(file, kv.first) + ": " + joined(path, key) + ": got duplicate key '" +
-              shortened(key) + "' (first at line " + std::to_string(it->second.line + 1) +
-              "), expected each key once");
+        raiseAt(file, kv.first.Mark(), joined(path, key),
+                "duplicate key '" + shortened(key) + "' (first at line " +
+                    std::to_string(it->second.line + 1) + ")",
+                "each key once");
       rejectDuplicateKeys(kv.second, file, joined(path, key), check, walked);
     }
   } else if (n.IsSequence()) {
@@ -275,16 +289,18 @@ class InputScan : public YAML::EventHandler {
     const auto it = anchors_.find(a);
     // yaml-cpp resolves an alias inside its own anchor's node to that node: a cycle.
     if (it == anchors_.end() || !it->second.closed)
-      raise(whereIn(file_, m) + ": " + path() + ": got alias '*" +
-            shortened(it == anchors_.end() ? "?" : it->second.name) +
-            "' inside its own anchor's node, expected an alias of a complete node (no cycles)");
+      raiseAt(file_, m, path(),
+              "alias '*" + shortened(it == anchors_.end() ? "?" : it->second.name) +
+                  "' inside its own anchor's node",
+              "an alias of a complete node (no cycles)");
     const Anchor& anchor = it->second;
     const std::string what = "alias '*" + shortened(anchor.name) + "' (anchor at line " +
                              std::to_string(anchor.mark.line + 1) + ", " +
                              std::to_string(anchor.nodes) + " nodes)";
     if (frames_.size() + anchor.height > YamlReader::kMaxDepth)
-      raise(whereIn(file_, m) + ": " + path() + ": got " + what + " nested deeper than " +
-            std::to_string(YamlReader::kMaxDepth) + " levels, expected a config");
+      raiseAt(file_, m, path(),
+              what + " nested deeper than " + std::to_string(YamlReader::kMaxDepth) + " levels",
+              "a config");
     count(m, anchor.nodes, what);
     if (!frames_.empty() && frames_.back().map && frames_.back().key_next)
       frames_.back().key = "*" + shortened(anchor.name);  // an alias as a key
@@ -360,16 +376,17 @@ class InputScan : public YAML::EventHandler {
 
   void count(const YAML::Mark& m, std::size_t nodes, const std::string& what) {
     if ((total_ += nodes) > max_nodes_)
-      raise(whereIn(file_, m) + ": " + path() + ": got " + what + ", which takes the config past " +
-            std::to_string(max_nodes_) + " YAML nodes, expected at most " +
-            std::to_string(max_nodes_) + " nodes with every alias expanded");
+      raiseAt(file_, m, path(),
+              what + ", which takes the config past " + std::to_string(max_nodes_) + " YAML nodes",
+              "at most " + std::to_string(max_nodes_) + " nodes with every alias expanded");
     if (++events_ % 4096 == 0) checkCancelled(check_);
   }
 
   void open(const YAML::Mark& m, YAML::anchor_t a, bool map) {
     if (frames_.size() >= static_cast<std::size_t>(YamlReader::kMaxDepth))
-      raise(whereIn(file_, m) + ": " + path() + ": got nesting deeper than " +
-            std::to_string(YamlReader::kMaxDepth) + " levels, expected a config");
+      raiseAt(file_, m, path(),
+              "nesting deeper than " + std::to_string(YamlReader::kMaxDepth) + " levels",
+              "a config");
     count(m, 1, "a node");
     if (!frames_.empty() && frames_.back().map && frames_.back().key_next)
       frames_.back().key = "(key)";  // a key that is not a scalar
@@ -433,14 +450,22 @@ std::optional<YAML::Mark> scan(const std::string& text, const std::string& name,
 
 YamlReader YamlReader::fromFile(const std::string& file, const CancellationCheck& check,
                                 std::size_t max_bytes) {
+  return fromString(readFile(file, max_bytes), file, check, max_bytes);
+}
+
+std::string YamlReader::readFile(const std::string& file, std::size_t max_bytes) {
   std::ifstream in(file, std::ios::binary);
-  if (!in) raise(file + ": cannot open the file, expected a readable YAML file");
+  if (!in)
+    raise(file + ": cannot open the file, expected a readable YAML file",
+          {.file = file, .expected = "a readable YAML file"});
   // One byte past the limit is enough to refuse (and bounds the read of a device or a pipe).
   std::string text(max_bytes + 1, '\0');
   in.read(text.data(), static_cast<std::streamsize>(text.size()));
-  if (in.bad()) raise(file + ": cannot read the file, expected a readable YAML file");
+  if (in.bad())
+    raise(file + ": cannot read the file, expected a readable YAML file",
+          {.file = file, .expected = "a readable YAML file"});
   text.resize(static_cast<std::size_t>(in.gcount()));
-  return fromString(text, file, check, max_bytes);
+  return text;
 }
 
 YamlReader YamlReader::fromString(const std::string& text, const std::string& name,
@@ -449,9 +474,9 @@ YamlReader YamlReader::fromString(const std::string& text, const std::string& na
   // (about 2 us a token): the size limit keeps the worst input to a fraction of a second for a
   // config (64 KiB) and about a second for a catalogue (1 MiB).
   if (text.size() > max_bytes)
-    raise(name + ": got a file of more than " + std::to_string(max_bytes) + " bytes, expected " +
-          (max_bytes == kMaxFileBytes ? "a config" : "a file") + " of at most " +
-          std::to_string(max_bytes / 1024) + " KiB");
+    failFile(name, "a file of more than " + std::to_string(max_bytes) + " bytes",
+             (max_bytes == kMaxFileBytes ? "a config" : "a file") + std::string(" of at most ") +
+                 std::to_string(max_bytes / 1024) + " KiB");
   YAML::Node root;
   std::optional<YAML::Mark> second;
   try {
@@ -459,16 +484,15 @@ YamlReader YamlReader::fromString(const std::string& text, const std::string& na
     root = YAML::Load(text);
   } catch (const YAML::Exception& e) {
     raise(name + ":" + std::to_string(e.mark.line + 1) + ":" + std::to_string(e.mark.column + 1) +
-          ": YAML syntax error: " + e.msg);
+              ": YAML syntax error: " + e.msg,
+          {.file = name, .line = e.mark.line + 1, .column = e.mark.column + 1});
   }
   checkCancelled(check);
-  if (root.IsNull()) raise(name + ":1:1: (root): got an empty document, expected a YAML mapping");
-  if (!root.IsMap())
-    raise(whereIn(name, root) + ": (root): got " + render(root) + ", expected a YAML mapping");
+  if (root.IsNull()) raiseAt(name, YAML::Mark(), "(root)", "an empty document", "a YAML mapping");
+  if (!root.IsMap()) raiseAt(name, root.Mark(), "(root)", render(root), "a YAML mapping");
   if (second)
-    raise(name + ":" + std::to_string(second->line + 1) + ":" + std::to_string(second->column + 1) +
-          ": (root): got YAML document 2, expected one document per file (a second '---' "
-          "starts a new one)");
+    raiseAt(name, *second, "(root)", "YAML document 2",
+            "one document per file (a second '---' starts a new one)");
   std::size_t walked = 0;
   rejectDuplicateKeys(root, name, "", check, walked);
   return YamlReader(root, name, "");
@@ -504,16 +528,17 @@ void YamlReader::fail(const std::string& key, const std::string& expected) const
     for (const auto& kv : node_)
       if (kv.first.IsScalar() && kv.first.Scalar() == key) at.reset(kv.first);
   }
-  raise(where(at) + ": " + keyPath(key) + ": got " + render(n) + ", expected " + expected);
+  raiseAt(file_, at.Mark(), keyPath(key), render(n), expected);
 }
 
 void YamlReader::failHere(const std::string& got, const std::string& expected) const {
-  raise(where(node_) + ": " + keyPath("") + ": got " + got + ", expected " + expected);
+  raiseAt(file_, node_.Mark(), keyPath(""), got, expected);
 }
 
 void YamlReader::failFile(const std::string& file, const std::string& got,
                           const std::string& expected) {
-  raise(file + ": got " + got + ", expected " + expected);
+  raise(file + ": got " + got + ", expected " + expected,
+        {.file = file, .value = got, .expected = expected});
 }
 
 bool YamlReader::has(const std::string& key) const {
@@ -706,8 +731,7 @@ void YamlReader::expectNames(const std::vector<std::string>& known, const std::s
       for (const std::string& k : known) list += (list.empty() ? "" : ", ") + k;
       expected += " (one of: " + list + ")";
     }
-    raise(where(kv.first) + ": " + keyPath(key) + ": got unknown key '" + shortened(key) +
-          "', expected " + expected);
+    raiseAt(file_, kv.first.Mark(), keyPath(key), "unknown key '" + shortened(key) + "'", expected);
   }
 }
 

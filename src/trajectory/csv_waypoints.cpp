@@ -47,8 +47,9 @@ std::string render(const std::string& cell) {
 
 [[noreturn]] void fail(const std::string& file, int line, const std::string& column,
                        const std::string& got, const std::string& expected) {
-  throw ConfigError(file + ":" + std::to_string(line) + ": " + column + ": got " + got +
-                    ", expected " + expected);
+  throw ConfigError(
+      file + ":" + std::to_string(line) + ": " + column + ": got " + got + ", expected " + expected,
+      {.file = file, .line = line, .key = column, .value = got, .expected = expected});
 }
 
 bool parseNumber(const std::string& cell, double& value) {
@@ -64,7 +65,9 @@ bool parseNumber(const std::string& cell, double& value) {
 std::vector<Waypoint> readWaypointsCsv(const std::string& file,
                                        WaypointInterpolation interpolation) {
   std::ifstream in(file);
-  if (!in) throw ConfigError(file + ": cannot open the file, expected a readable CSV file");
+  if (!in)
+    throw ConfigError(file + ": cannot open the file, expected a readable CSV file",
+                      {.file = file, .expected = "a readable CSV file"});
 
   std::vector<Waypoint> points;
   std::string raw;
@@ -108,8 +111,7 @@ std::vector<Waypoint> readWaypointsCsv(const std::string& file,
   }
 
   if (!have_header)
-    throw ConfigError(file + ":" + std::to_string(std::max(line, 1)) +
-                      ": header: got nothing, expected '" + kHeader + "'");
+    fail(file, std::max(line, 1), "header", "nothing", "'" + std::string(kHeader) + "'");
   const std::size_t least = CsvWaypointsTrajectory::minWaypoints(interpolation);
   if (points.size() < least)
     fail(file, last_line, "waypoints", std::to_string(points.size()) + " rows",

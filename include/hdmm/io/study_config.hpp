@@ -1,11 +1,13 @@
 #pragma once
 // Everything a study config describes, loaded and validated in one place.
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "hdmm/emla/params.hpp"
 #include "hdmm/io/config_error.hpp"
+#include "hdmm/io/yaml_reader.hpp"
 #include "hdmm/kinematics/inverse_differential_kinematics.hpp"
 #include "hdmm/study/sizing.hpp"
 #include "hdmm/support/cancellation.hpp"
@@ -24,6 +26,9 @@ struct StudyInputs {
   // Every file the study reads, as given or resolved: the config first, then the trajectory
   // CSV of csv_waypoints (outputs must never replace them; summaries record their checksums).
   std::vector<std::string> input_files;
+  // The trajectory section as loaded (when requested): a motion that the machine cannot follow
+  // is reported at its line and column (io/study_run.hpp).
+  std::optional<YamlReader> trajectory_section;
 };
 
 struct StudySections {
@@ -35,5 +40,10 @@ struct StudySections {
 // thousand nodes) and between the sections; what it throws propagates.
 StudyInputs loadStudy(const std::string& file, const StudySections& sections = {},
                       const CancellationCheck& check = {});
+// The same from a config already parsed (YamlReader::fromString, or a document changed after
+// parsing: io/config_document.hpp); input_files starts with root.file(). Relative file names
+// in it are resolved against `base_dir`, or the folder of root.file() when it is empty.
+StudyInputs loadStudy(const YamlReader& root, const std::string& base_dir,
+                      const StudySections& sections = {}, const CancellationCheck& check = {});
 
 }  // namespace hdmm::io

@@ -6,7 +6,8 @@
 //                           turns > 0 = 4, duration_s > 0 = 8 pi, start_angle_rad = 0,
 //                           smooth_ramp_s in [0, duration_s/2] = 0
 //   type: quintic_segments  start_m [3], segments: [{to_m [3], duration_s > 0, dwell_s >= 0 = 0}]
-//   type: csv_waypoints     file: CSV path, relative to the YAML file's directory unless absolute;
+//   type: csv_waypoints     file: CSV path, relative to the YAML file's directory (or the
+//                           base_dir given) unless absolute;
 //                           interpolation: pchip | quintic_rest | spline = pchip
 //
 // Unknown keys and bad values are ConfigErrors naming file, line, column and key path.
@@ -20,7 +21,9 @@
 namespace hdmm::io {
 
 // The files it reads (the CSV of csv_waypoints) are appended to `input_files` when given.
+// Relative file names are resolved against `base_dir`, or the folder of node.file() if empty.
 std::unique_ptr<Trajectory> loadTrajectory(const YamlReader& node,
-                                           std::vector<std::string>* input_files = nullptr);
+                                           std::vector<std::string>* input_files = nullptr,
+                                           const std::string& base_dir = "");
 
 }  // namespace hdmm::io

@@ -45,6 +45,9 @@ class YamlReader {
   // to cancel).
   static YamlReader fromFile(const std::string& file, const CancellationCheck& check = {},
                              std::size_t max_bytes = kMaxFileBytes);
+  // The bytes fromFile parses: at most max_bytes + 1 of them (one past the limit is enough to
+  // refuse); ConfigError if the file cannot be opened or read.
+  static std::string readFile(const std::string& file, std::size_t max_bytes = kMaxFileBytes);
   static YamlReader fromString(const std::string& text, const std::string& name,
                                const CancellationCheck& check = {},
                                std::size_t max_bytes = kMaxFileBytes);
