@@ -1,8 +1,11 @@
 # The Python package hdmm: the pybind11 module hdmm._core over the library, and the pure-Python
 # package around it, put together in the build tree (build/python/hdmm), which
 # scripts/build.sh puts on the Python path of Debian's python3 (a .pth file).
-# Python3_EXECUTABLE picks the interpreter (scripts/build.sh: /usr/bin/python3, whose numpy and
-# pybind11 Debian packages).
+# Python3_EXECUTABLE picks the interpreter; by default Debian's /usr/bin/python3, the one its
+# python3-numpy and pybind11 packages are for (another python3 may come first on PATH).
+if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "The Python the package is built for")
+endif()
 find_package(Python3 3.9 REQUIRED COMPONENTS Interpreter Development.Module)
 find_package(pybind11 2.10 CONFIG REQUIRED)
 

@@ -23,8 +23,8 @@ CLI_TIMEOUT_S = 300  # a bound on each CLI run, so that a hung run fails its tes
 def run_cli(args, cwd):
     """Runs `hdmm ARGS` in cwd; returns the completed process (stdout, stderr as text)."""
     assert CLI.is_file(), f"the CLI is not built: {CLI}"
-    return subprocess.run([str(CLI), *map(str, args)], cwd=cwd, capture_output=True, text=True,
-                          timeout=CLI_TIMEOUT_S, check=False)
+    return subprocess.run([str(CLI), *map(str, args)], cwd=cwd, capture_output=True,
+                          encoding="utf-8", timeout=CLI_TIMEOUT_S, check=False)
 
 
 def cli_error(args, cwd):
