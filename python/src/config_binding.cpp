@@ -240,6 +240,13 @@ void bindConfig(py::module_& m) {
           "yaml", [](const ConfigDocument& doc) { return pyText(doc.text()); },
           "The text it was made from (the changes are in .changes).")
       .def_property_readonly(
+          "sections",
+          [](const ConfigDocument& doc) {
+            return py::dict(py::arg("trajectory") = doc.sections().trajectory,
+                            py::arg("emla") = doc.sections().emla);
+          },
+          "The sections validated besides the machine: {'trajectory': bool, 'emla': bool}.")
+      .def_property_readonly(
           "changes",
           [](const ConfigDocument& doc) {
             py::list out;
