@@ -23,11 +23,79 @@ from hdmm._core import Config, ConfigError, Kinematics, Study
 __version__ = _core.__version__
 git_commit = _core.git_commit
 
-__all__ = ["Config", "ConfigError", "HdmmWarning", "Kinematics", "Study", "kinematics", "study"]
+__all__ = ["Config", "ConfigError", "ConfigView", "HdmmWarning", "Kinematics", "Study",
+           "kinematics", "study"]
 
 
 class HdmmWarning(UserWarning):
     """A warning of a run, as the CLI prints it after 'warning: ' (e.g. a near-singular pose)."""
+
+
+class ConfigView:
+    """A mapping or a sequence of a Config, read and changed by attribute or index, each value
+    by its key path: cfg.emla.actuators.lift.screw.lead_m reads "emla.actuators.lift.screw.
+    lead_m", cfg.emla.actuators.lift.screw.lead_m = 0.012 is cfg.set of it (validated at
+    once), cfg.machine.bodies[0].name reads "machine.bodies[0].name". A mapping or sequence
+    reads as another view; the view reads the config when used, so it sees later changes.
+    """
+
+    __slots__ = ("_config", "_path")
+
+    def __init__(self, config, path):
+        object.__setattr__(self, "_config", config)
+        object.__setattr__(self, "_path", path)
+
+    def _key(self, key):
+        if isinstance(key, int) and not isinstance(key, bool):
+            if key < 0:
+                raise IndexError(f"{self._path}[{key}]: a sequence index is >= 0")
+            return f"{self._path}[{key}]"
+        return f"{self._path}.{key}" if self._path else str(key)
+
+    def _read(self, path):
+        value = self._config.get(path)
+        return ConfigView(self._config, path) if isinstance(value, (dict, list)) else value
+
+    def __getattr__(self, key):
+        if key.startswith("__"):
+            raise AttributeError(key)
+        try:
+            return self._read(self._key(key))
+        except KeyError:
+            raise AttributeError(f"{self._key(key)}: not in the config") from None
+
+    def __setattr__(self, key, value):
+        self._config.set(self._key(key), value)
+
+    def __getitem__(self, key):
+        return self._read(self._key(key))
+
+    def __setitem__(self, key, value):
+        self._config.set(self._key(key), value)
+
+    def __len__(self):
+        return len(self._config.get(self._path))
+
+    def __dir__(self):
+        value = self._config.get(self._path)
+        return list(value) if isinstance(value, dict) else []
+
+    def to_python(self):
+        """The mapping or sequence as a dict or a list."""
+        return self._config.get(self._path)
+
+    def __repr__(self):
+        return f"hdmm.ConfigView({self._path!r}: {self._config.get(self._path)!r})"
+
+
+def _config_getattr(self, key):
+    """cfg.<section>: a ConfigView of a top-level section (or its value)."""
+    if key.startswith("_"):
+        raise AttributeError(key)
+    return ConfigView(self, "").__getattr__(key)
+
+
+Config.__getattr__ = _config_getattr
 
 
 def _config(config, emla=True):

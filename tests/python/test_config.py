@@ -132,3 +132,23 @@ def test_key_paths_through_sequences():
     assert caught.value.expected == "a sequence of more than 99 (the key path goes on with [99])"
     with pytest.raises(KeyError):
         cfg.get("machine.bodies[99]")
+
+
+def test_values_as_attributes():
+    cfg = hdmm.Config.from_file(str(REFERENCE))
+    screw = cfg.emla.actuators.lift.screw
+    assert isinstance(screw, hdmm.ConfigView)
+    assert screw.lead_m == cfg.get(LEAD) == 0.01
+    screw.lead_m = 0.012
+    assert cfg.get(LEAD) == 0.012 and cfg.changes == [(LEAD, 0.012)]
+    with pytest.raises(hdmm.ConfigError) as caught:
+        cfg.emla.actuators.lift.screw.lead_m = -1
+    assert caught.value.key == LEAD
+    assert cfg.emla.actuators.lift.screw.lead_m == 0.012
+    assert cfg.machine.bodies[0].name == cfg.get("machine.bodies[0].name") == "base"
+    assert cfg.study["payload_grid_kg"].to_python() == {"from": 0, "to": 200, "step": 10}
+    assert len(cfg.machine.bodies) == len(cfg.get("machine.bodies"))
+    with pytest.raises(AttributeError):
+        cfg.emla.actuators.lift.screw.leed_m
+    with pytest.raises(AttributeError):
+        cfg.no_such_section
