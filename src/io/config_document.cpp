@@ -112,7 +112,10 @@ void putAt(const YAML::Node& root, const std::vector<KeyPathStep>& steps, const 
     const bool last = k + 1 == steps.size();
     const YAML::Node& c = cur;
     if (s.is_index) {
-      const std::string step = "[" + std::to_string(s.index) + "]";
+      // Appended piece by piece: gcc 12 warns falsely (-Wrestrict) on "[" + std::string.
+      std::string step = "[";
+      step += std::to_string(s.index);
+      step += ']';
       if (!c.IsSequence())
         YamlReader(cur, file, path)
             .failHere(YamlReader::render(cur),

@@ -11,9 +11,9 @@ namespace hdmm {
 // for callers that present them apart (the Python package's ConfigError attributes). A piece
 // the message does not hold is empty, or 0 for the line and column (1-based).
 struct ConfigErrorParts {
-  std::string file;
+  std::string file{};
   int line = 0, column = 0;
-  std::string key, value, expected;
+  std::string key{}, value{}, expected{};
 };
 
 class ConfigError : public std::runtime_error {
