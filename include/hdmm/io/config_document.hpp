@@ -24,9 +24,9 @@ namespace hdmm::io {
 struct ConfigValue {
   enum class Kind { Null, Bool, Number, String, Sequence, Mapping };
   Kind kind = Kind::Null;
-  std::string scalar;              // Bool: "true" or "false"; Number: its text; String: the text
-  std::vector<ConfigValue> items;  // Sequence
-  std::vector<std::pair<std::string, ConfigValue>> entries;  // Mapping, in order
+  std::string scalar{};              // Bool: "true" or "false"; Number: its text; String: the text
+  std::vector<ConfigValue> items{};  // Sequence
+  std::vector<std::pair<std::string, ConfigValue>> entries{};  // Mapping, in order
 };
 
 class ConfigDocument {
