@@ -152,3 +152,32 @@ def test_values_as_attributes():
         cfg.emla.actuators.lift.screw.leed_m
     with pytest.raises(AttributeError):
         cfg.no_such_section
+
+
+def waypoints_config():
+    """The reference config with its trajectory replaced by waypoints.csv (relative)."""
+    text = REFERENCE.read_text(encoding="utf-8")
+    start, end = text.index("trajectory:\n  type: spiral"), text.index("\nik:\n")
+    return text[:start] + "trajectory:\n  type: csv_waypoints\n  file: waypoints.csv\n" + text[end:]
+
+
+def test_relative_files_of_a_yaml_text_are_found_in_base_dir(tmp_path, monkeypatch):
+    data = tmp_path / "data"
+    data.mkdir()
+    # Two waypoints in the crane's plane z = -0.0092303 m (its TCP offset), 1 s apart.
+    (data / "waypoints.csv").write_text("t_s,x_m,y_m,z_m\n0,2.75,0.75,-0.0092303\n"
+                                        "1,3,0.8,-0.0092303\n", encoding="utf-8")
+    (data / "crane.yaml").write_text(waypoints_config(), encoding="utf-8")
+    from_text = hdmm.kinematics(hdmm.Config.from_yaml(waypoints_config(), base_dir=data,
+                                                      emla=False))
+    # The file's own route: relative to the folder of the config file.
+    from_file = hdmm.kinematics(hdmm.Config.from_file(data / "crane.yaml", emla=False))
+    assert from_text.arrays["t_s"][-1] == 1.0
+    for key in ("t_s", "stroke_m", "force_N"):
+        np.testing.assert_array_equal(from_text.arrays[key], from_file.arrays[key])
+    # Without base_dir: the current folder when the config is made.
+    monkeypatch.chdir(tmp_path)
+    with pytest.raises(hdmm.ConfigError) as caught:
+        hdmm.Config.from_yaml(waypoints_config(), emla=False)
+    assert caught.value.key == "trajectory.file"
+    assert caught.value.expected == f"an existing CSV file (looked for '{tmp_path}/waypoints.csv')"
