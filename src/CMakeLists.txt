@@ -88,6 +88,11 @@ add_library(hdmm_select
   select/actuator_evaluation.cpp
   select/objectives.cpp
   select/exhaustive_search.cpp
+  select/option_screening.cpp
+  select/group_enumeration.cpp
+  select/body_class_reduction.cpp
+  select/body_class_fixed_point.cpp
+  select/closest_pass.cpp
   select/nsga2_search.cpp
   io/catalogue_config.cpp
   io/select_config.cpp
