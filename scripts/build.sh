@@ -18,6 +18,8 @@ cmake --build build -j"$(nproc)" "${targets[@]}"
 # Debian's python3 puts that folder on its path. Only a hdmm.pth that this script wrote (its
 # first line) is replaced.
 site=$("$python" -c 'import sysconfig; print(sysconfig.get_path("purelib"))')
+# Debian's python3 lists this folder on its path; a fresh machine may not have made it yet.
+[[ -d "$site" ]] || mkdir -p "$site" 2>/dev/null || true
 pth="$site/hdmm.pth"
 marker="# written by hdmm's scripts/build.sh: the Python package hdmm of this build"
 if [[ -e "$pth" ]] && [[ "$(head -n 1 "$pth")" != "$marker" ]]; then
