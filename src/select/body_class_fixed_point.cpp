@@ -129,7 +129,7 @@ void Search::contextFixedPoint(GroupState& g, ExhaustiveResult::Group& stats,
         const SingleActuatorEvaluation e = evaluateActuator(
             P_, slot_s, catalogueParts(cat_, decode(ls[j])), t_pi[c], w.single, false);
         const ActuatorEvaluation& x = e.evaluation;
-        s_parts[j] = {x.summary.energy_J, x.mass_kg, x.price_EUR, x.mix_energy_J};
+        s_parts[j] = additiveParts(x);
         s_all[j] = {ls[j], e.binding_utilisation_percent, x.pass()};
         ++w.evaluated;
         if (x.pass())
@@ -187,8 +187,7 @@ void Search::contextFixedPoint(GroupState& g, ExhaustiveResult::Group& stats,
     ++w.passed_alone;
     ++w.feasible;
     const ActuatorEvaluation &xr = er.evaluation, &xs = es.evaluation;
-    const AdditiveParts pr{xr.summary.energy_J, xr.mass_kg, xr.price_EUR, xr.mix_energy_J},
-        ps{xs.summary.energy_J, xs.mass_kg, xs.price_EUR, xs.mix_energy_J};
+    const AdditiveParts pr = additiveParts(xr), ps = additiveParts(xs);
     into.feasible += t_class[c].size();
     for (const std::size_t j : t_class[c]) {
       const Point p = triple(o_r, pr, o_s, ps, j);
