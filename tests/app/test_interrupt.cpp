@@ -22,10 +22,24 @@ namespace {
 
 using namespace test;  // cli_runner.hpp, process.hpp
 
-// The reference study on 20001 payloads (0 to 2000 kg by 0.1 kg), one time series: many
+// The reference study at a 250 Hz IK rate (3 payloads, one time series): well under a second
+// of computing, then nine figures for gnuplot, a few seconds.
+std::string figureStudy() {
+  std::string text = shortReferenceStudy();
+  for (const auto& [from, to] :
+       {std::pair<std::string, std::string>{"sample_rate_hz: 1000", "sample_rate_hz: 250"},
+        {"output_rate_hz: 100 ", "output_rate_hz: 50 "}}) {
+    const std::size_t at = text.find(from);
+    if (at == std::string::npos) throw std::runtime_error("'" + from + "' not in the config");
+    text.replace(at, from.size(), to);
+  }
+  return text;
+}
+
+// The study of the figures on 20001 payloads (0 to 2000 kg by 0.1 kg), one time series: many
 // seconds of sweep however fast it gets, so the signal arrives while it runs.
 std::string longStudy() {
-  std::string text = shortReferenceStudy();
+  std::string text = figureStudy();
   const std::string grid = "payload_grid_kg: {from: 0, to: 200, step: 100}";
   text.replace(text.find(grid), grid.size(), "payload_grid_kg: {from: 0, to: 2000, step: 0.1}");
   return text;
@@ -86,20 +100,6 @@ TEST(Interrupt, SigtermInTheSweepExits143AndLeavesNothing) {
 
 TEST(Interrupt, SigintInTheSweepExits130AndLeavesNothing) {
   interruptDuringTheSweep(SIGINT, "SIGINT");
-}
-
-// The reference study at a 250 Hz IK rate (3 payloads, one time series): well under a second
-// of computing, then nine figures for gnuplot, a few seconds.
-std::string figureStudy() {
-  std::string text = shortReferenceStudy();
-  for (const auto& [from, to] :
-       {std::pair<std::string, std::string>{"sample_rate_hz: 1000", "sample_rate_hz: 250"},
-        {"output_rate_hz: 100 ", "output_rate_hz: 50 "}}) {
-    const std::size_t at = text.find(from);
-    if (at == std::string::npos) throw std::runtime_error("'" + from + "' not in the config");
-    text.replace(at, from.size(), to);
-  }
-  return text;
 }
 
 // gnuplot has been started in the staging folder (its log is created just before).
@@ -168,8 +168,16 @@ Outcome interruptWhileDrawing(const fs::path& dir, const fs::path& config, const
   return o;
 }
 
-// 20 Ctrl-Cs at random times (fixed seed) while gnuplot draws: each run ends within 5 s of
-// its signal, with exit 130 (or 0 when it had finished), no staging folder, no child left.
+// Runs of the test below: 20, or 8 in the sanitizer build, where each run's study takes
+// seconds before the figures are drawn (the same checks on fewer random times).
+#if defined(__SANITIZE_ADDRESS__)
+constexpr int kDrawingRuns = 8;
+#else
+constexpr int kDrawingRuns = 20;
+#endif
+
+// Ctrl-Cs at random times (fixed seed) while gnuplot draws: each run ends within 5 s of its
+// signal, with exit 130 (or 0 when it had finished), no staging folder, no child left.
 TEST(Interrupt, SigintsWhileDrawingTheFiguresEndCleanly) {
   TempDir dir;
   const fs::path config = dir.path() / "study.yaml";
@@ -177,7 +185,7 @@ TEST(Interrupt, SigintsWhileDrawingTheFiguresEndCleanly) {
   std::mt19937 rng(20261217);
   std::uniform_int_distribution<int> delay_ms(0, 1000);
   int interrupted = 0, children_seen = 0;
-  for (int run = 0; run < 20; ++run) {
+  for (int run = 0; run < kDrawingRuns; ++run) {
     const fs::path out = dir.path() / ("results_" + std::to_string(run));
     const Outcome o =
         interruptWhileDrawing(dir.path(), config, out, std::chrono::milliseconds(delay_ms(rng)));
@@ -189,9 +197,9 @@ TEST(Interrupt, SigintsWhileDrawingTheFiguresEndCleanly) {
     EXPECT_FALSE(stagingLeft(out)) << "run " << run;
     EXPECT_TRUE(noProcessesIn(dir.path())) << "run " << run << ": a child is left";
   }
-  // The signals did land while gnuplot was drawing, in most runs.
-  EXPECT_GE(interrupted, 10);
-  EXPECT_GE(children_seen, 10);
+  // The signals did land while gnuplot was drawing, in at least half of the runs.
+  EXPECT_GE(2 * interrupted, kDrawingRuns);
+  EXPECT_GE(2 * children_seen, kDrawingRuns);
 }
 
 // A second SIGINT soon after the first, while drawing: still exit 130, nothing left.

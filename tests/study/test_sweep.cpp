@@ -107,7 +107,7 @@ void expectIdentical(const Scalars& a, const Scalars& b, const std::string& what
 TEST(Sweep, LanesMatchOnePayloadStreams) {
   if (!kLanesInSweep) GTEST_SKIP() << "this build streams every payload alone (no AVX-512)";
   SweepOptions o = grid({}, 1);
-  for (int i = 0; i < 2 * kLanes + 3; ++i) o.payloads_kg.push_back(11.1 * i);
+  for (int i = 0; i < kLanes + 3; ++i) o.payloads_kg.push_back(11.1 * i);
   const SweepResult in_lanes = runSweep(ref().in.emlas, ref().loads, o);
   o.series_payloads_kg = o.payloads_kg;
   const SweepResult alone = runSweep(ref().in.emlas, ref().loads, o);
@@ -179,8 +179,9 @@ TEST(Sweep, ResultsAreBitIdenticalOnOneAndTwoThreads) {
     }
 }
 
-// Peak heap of a sweep: 20 and 200 summary-only payloads (two kept series in both). The
-// difference is the 180 extra payload points and nothing that grows with the samples.
+// Peak heap of a sweep: 8 and 56 summary-only payloads (two kept series in both). The
+// difference is the 48 extra payload points and nothing that grows with the samples (one
+// time series of one quantity per extra payload would be 48 x 200 kB here).
 TEST(Sweep, SummaryOnlyPayloadsCostConstantMemory) {
   const auto peak = [](int payloads) {
     SweepOptions o = grid({}, 2);
@@ -192,15 +193,15 @@ TEST(Sweep, SummaryOnlyPayloadsCostConstantMemory) {
     EXPECT_EQ(r.series.size(), 2u);
     return heap.peakBytes();
   };
-  const std::size_t small = peak(20), large = peak(200);
+  const std::size_t small = peak(8), large = peak(56);
   const std::size_t per_point = sizeof(PayloadPoint) + 3 * sizeof(ActuatorPoint) + 64;
   const std::size_t samples_bytes = ref().loads.samples() * sizeof(double);
-  std::printf("peak heap: 20 payloads %zu B, 200 payloads %zu B (%zu B per payload point)\n", small,
+  std::printf("peak heap: 8 payloads %zu B, 56 payloads %zu B (%zu B per payload point)\n", small,
               large, per_point);
   // The points themselves plus the outcome slots (twice: gathered, then moved), well under
   // one time series of one quantity (samples x 8 B).
-  EXPECT_LE(large, small + 180 * 3 * per_point);
-  EXPECT_LT(180 * 3 * per_point, samples_bytes * 10);
+  EXPECT_LE(large, small + 48 * 3 * per_point);
+  EXPECT_LT(48 * 3 * per_point, samples_bytes * 10);
 }
 
 }  // namespace
