@@ -175,9 +175,11 @@ class PayloadEvaluator {
     PayloadOutcome out = start(m);
     SeriesPoint* series = keep_series ? &out.series : nullptr;
     for (std::size_t a = 0; a < emlas_.size(); ++a) add(out, a, actuator(a, m, series));
-    if (keep_series)
+    if (keep_series) {
+      out.series.t_s.reserve((loads_.samples() + stride_ - 1) / stride_);
       for (std::size_t k = 0; k < loads_.samples(); k += stride_)
         out.series.t_s.push_back(static_cast<double>(k) * loads_.dt_s);
+    }
     return out;
   }
 
@@ -240,6 +242,13 @@ class PayloadEvaluator {
     SeriesActuator kept;
     kept.checked = check.has_value();
     const std::size_t n = loads_.samples();
+    if (series) {  // sized once: regrowth would map and unmap fresh pages several times
+      const std::size_t rows = (n + stride_ - 1) / stride_;
+      kept.value.reserve(rows);
+      kept.per_kg.reserve(rows);
+      kept.differentiable.reserve(rows);
+      kept.emla.reserve(rows);
+    }
     while (exact.next()) {
       const std::size_t k = exact.sample();
       const bool same = check ? check->next() : true;
