@@ -152,6 +152,64 @@ void setValue(ConfigDocument& doc, const std::string& key_path, const py::handle
   doc.set(key_path, valueOf(value, 0));
 }
 
+// A change as plain data for pickling, lossless (a number keeps its text): (kind, scalar,
+// items, entries), kind the index of ConfigValue::Kind.
+py::tuple valueState(const ConfigValue& v) {
+  py::list items, entries;
+  for (const ConfigValue& i : v.items) items.append(valueState(i));
+  for (const auto& [key, i] : v.entries) entries.append(py::make_tuple(pyText(key), valueState(i)));
+  return py::make_tuple(static_cast<int>(v.kind), pyText(v.scalar), items, entries);
+}
+
+ConfigValue valueFromState(const py::handle& state, int depth) {
+  if (depth > io::YamlReader::kMaxDepth) throw py::value_error("a pickled config nested too deep");
+  const auto t = state.cast<py::tuple>();
+  if (t.size() != 4)
+    throw py::value_error("a pickled config change is (kind, scalar, items, entries)");
+  const int kind = t[0].cast<int>();
+  if (kind < 0 || kind > static_cast<int>(ConfigValue::Kind::Mapping))
+    throw py::value_error("a pickled config change of an unknown kind");
+  ConfigValue v;
+  v.kind = static_cast<ConfigValue::Kind>(kind);
+  v.scalar = t[1].cast<std::string>();
+  for (const py::handle i : t[2].cast<py::list>()) v.items.push_back(valueFromState(i, depth + 1));
+  for (const py::handle e : t[3].cast<py::list>()) {
+    const auto kv = e.cast<py::tuple>();
+    v.entries.emplace_back(kv[0].cast<std::string>(), valueFromState(kv[1], depth + 1));
+  }
+  return v;
+}
+
+// Pickled as what it holds: the text, name, base_dir, sections and the changes; unpickled by
+// loading the text and replaying the changes (each prefix of them was valid when it was made).
+py::tuple configState(const ConfigDocument& doc) {
+  py::list changes;
+  for (const auto& [key, value] : doc.changes())
+    changes.append(py::make_tuple(pyText(key), valueState(value)));
+  return py::make_tuple(pyText(doc.text()), pyText(doc.name()), pyText(doc.baseDir()),
+                        doc.sections().trajectory, doc.sections().emla, changes);
+}
+
+ConfigDocument configFromState(const py::tuple& t) {
+  if (t.size() != 6)
+    throw py::value_error(
+        "a pickled hdmm.Config is (yaml, name, base_dir, trajectory, emla, "
+        "changes)");
+  std::string text = t[0].cast<std::string>(), name = t[1].cast<std::string>(),
+              dir = t[2].cast<std::string>();
+  const io::StudySections s = sections(t[3].cast<bool>(), t[4].cast<bool>());
+  std::vector<std::pair<std::string, ConfigValue>> changes;
+  for (const py::handle c : t[5].cast<py::list>()) {
+    const auto kv = c.cast<py::tuple>();
+    changes.emplace_back(kv[0].cast<std::string>(), valueFromState(kv[1], 0));
+  }
+  py::gil_scoped_release release;
+  ConfigDocument doc =
+      ConfigDocument::fromText(std::move(text), std::move(name), std::move(dir), s);
+  for (auto& [key, value] : changes) doc.set(key, std::move(value));
+  return doc;
+}
+
 constexpr const char* kConfigDoc = R"(A study config, validated by the loader of the hdmm CLI.
 
 Every value is in SI units, its unit in its key's name (lead_m: metres; docs/config.md). Make
@@ -255,6 +313,7 @@ void bindConfig(py::module_& m) {
             return out;
           },
           "The changes made by set(), in order: (key_path, value).")
+      .def(py::pickle(&configState, &configFromState))
       .def("__repr__", [](const ConfigDocument& doc) {
         const std::size_t n = doc.changes().size();
         return "hdmm.Config(" + py::repr(pyText(doc.name())).cast<std::string>() + ", " +

@@ -26,9 +26,12 @@ struct StudyRun {
   std::vector<std::string> warnings;  // the motion's, then the sweep's
 };
 
+// A result holds its run, or, once unpickled, the plain data its accessors gave (a dict:
+// `stored`), so that it has the same API without the C++ run.
 struct Study {
   std::shared_ptr<const StudyRun> run;
   py::object summary;  // summary_json parsed, on first use
+  py::object stored;   // unpickled: the dict of studyState (run is null)
 };
 
 struct KinematicsRun {
@@ -41,6 +44,7 @@ struct KinematicsRun {
 
 struct Kinematics {
   std::shared_ptr<const KinematicsRun> run;
+  py::object stored;  // unpickled: the dict of kinematicsState (run is null)
 };
 
 int threadCount(const std::optional<int>& threads) {
@@ -72,7 +76,7 @@ Study runStudy(const ConfigDocument& config, std::optional<int> threads) {
     run->summary_json = summary.str();
     for (const std::string& w : run->results.sweep.warnings) run->warnings.push_back(w);
   }
-  return Study{std::move(run), py::none()};
+  return Study{std::move(run), py::none(), py::none()};
 }
 
 const study::SeriesPoint& seriesAt(const StudyRun& run, double payload_kg) {
@@ -87,6 +91,17 @@ const study::SeriesPoint& seriesAt(const StudyRun& run, double payload_kg) {
 
 // The columns of the CLI's timeseries_<m>kg.csv, by the same names, in the same order.
 py::dict timeseries(const Study& self, double payload_kg) {
+  if (!self.run) {
+    std::ostringstream kept;
+    for (const py::handle entry : self.stored["series"].cast<py::list>()) {
+      const auto [m, columns] = entry.cast<std::pair<double, py::dict>>();
+      if (study::sameSweepPayload(m, payload_kg)) return py::dict(columns);  // a shallow copy
+      kept << (kept.tellp() > 0 ? ", " : "") << m;
+    }
+    throw py::key_error("payload " + shownInMessage(payload_kg) +
+                        " kg: no time series kept (study.series_payloads_kg: " + kept.str() +
+                        " kg)");
+  }
   const StudyRun& run = *self.run;
   const study::SeriesPoint& s = seriesAt(run, payload_kg);
   const std::size_t rows = s.t_s.size();
@@ -152,7 +167,7 @@ Kinematics runKinematics(const ConfigDocument& config, std::optional<double> pay
     run->payload_kg = payload_kg.value_or(run->inputs.model.payload_mass_kg);
     run->forces_N = actuatorLoads(run->inputs.model, run->motion, run->payload_kg);
   }
-  return Kinematics{std::move(run)};
+  return Kinematics{std::move(run), py::none()};
 }
 
 // The motion as the CLI's kinematics.csv has it: per sample the TCP reference and achieved
@@ -160,6 +175,7 @@ Kinematics runKinematics(const ConfigDocument& config, std::optional<double> pay
 // actuator (rows x actuators, in the order of .actuators) stroke, velocity, acceleration and
 // load force at the payload. Views of the samples, no copies.
 py::dict kinematicsArrays(const Kinematics& self) {
+  if (!self.run) return py::dict(self.stored["arrays"]);  // a shallow copy
   const KinematicsRun& run = *self.run;
   const std::vector<IkSample>& s = run.motion.samples;
   const std::size_t rows = s.size(), stride = sizeof(IkSample);
@@ -198,45 +214,125 @@ py::list warningList(const std::vector<std::string>& warnings) {
   return out;
 }
 
+// The accessors, on the run or on the stored data of an unpickled result.
+py::str studySummaryJson(const Study& self) {
+  return self.run ? pyText(self.run->summary_json) : self.stored["summary_json"].cast<py::str>();
+}
+
+py::object studySummary(Study& self) {
+  if (self.summary.is_none())
+    self.summary = py::module_::import("json").attr("loads")(studySummaryJson(self));
+  return self.summary;
+}
+
+py::list studyWarnings(const Study& self) {
+  return self.run ? warningList(self.run->warnings) : py::list(self.stored["warnings"]);
+}
+
+py::list studyActuators(const Study& self) {
+  return self.run ? actuatorNames(self.run->inputs.model) : py::list(self.stored["actuators"]);
+}
+
+py::array studyPayloads(const Study& self) {
+  if (!self.run) return self.stored["payloads_kg"].cast<py::array>();
+  const std::vector<double>& p = self.run->inputs.sweep.payloads_kg;
+  return view(self.run, p.data(), p.size(), sizeof(double));
+}
+
+py::list studySeriesPayloads(const Study& self) {
+  py::list out;
+  if (!self.run) {
+    for (const py::handle entry : self.stored["series"].cast<py::list>())
+      out.append(entry.cast<py::tuple>()[0]);
+    return out;
+  }
+  for (const study::SeriesPoint& s : self.run->results.sweep.series) out.append(s.payload_kg);
+  return out;
+}
+
+bool studyFeasible(const Study& self) {
+  if (!self.run) return self.stored["feasible"].cast<bool>();
+  const auto& sizing = self.run->results.actuators;
+  return std::all_of(sizing.begin(), sizing.end(),
+                     [](const study::ActuatorSizing& s) { return s.pass(); });
+}
+
+// Numpy arrays made read-only again after unpickling, as the run's views are.
+void readOnly(const py::dict& columns) {
+  for (const auto& [name, a] : columns)
+    if (py::isinstance<py::array>(a)) a.attr("setflags")(py::arg("write") = false);
+}
+
+// A result pickles to plain data (str, lists, numpy arrays, bool): what its accessors give.
+py::dict studyState(const Study& self) {
+  py::list series;
+  for (const py::handle m : studySeriesPayloads(self))
+    series.append(py::make_tuple(m, timeseries(self, m.cast<double>())));
+  return py::dict(
+      py::arg("summary_json") = studySummaryJson(self), py::arg("warnings") = studyWarnings(self),
+      py::arg("actuators") = studyActuators(self), py::arg("payloads_kg") = studyPayloads(self),
+      py::arg("series") = series, py::arg("feasible") = studyFeasible(self));
+}
+
+Study studyFromState(const py::dict& state) {
+  for (const char* key :
+       {"summary_json", "warnings", "actuators", "payloads_kg", "series", "feasible"})
+    if (!state.contains(key))
+      throw py::value_error(std::string("a pickled hdmm.Study without ") + key);
+  state["payloads_kg"].attr("setflags")(py::arg("write") = false);
+  for (const py::handle entry : state["series"].cast<py::list>())
+    readOnly(entry.cast<py::tuple>()[1].cast<py::dict>());
+  return Study{nullptr, py::none(), state};
+}
+
+py::dict kinematicsState(const Kinematics& self) {
+  if (!self.run) return self.stored;
+  const KinematicsRun& run = *self.run;
+  return py::dict(py::arg("arrays") = kinematicsArrays(self),
+                  py::arg("actuators") = actuatorNames(run.inputs.model),
+                  py::arg("payload_kg") = run.payload_kg,
+                  py::arg("max_tracking_error_m") = run.motion.max_tracking_error_m,
+                  py::arg("max_condition") = run.motion.max_condition,
+                  py::arg("warnings") = warningList(run.warnings));
+}
+
+Kinematics kinematicsFromState(const py::dict& state) {
+  for (const char* key :
+       {"arrays", "actuators", "payload_kg", "max_tracking_error_m", "max_condition", "warnings"})
+    if (!state.contains(key))
+      throw py::value_error(std::string("a pickled hdmm.Kinematics without ") + key);
+  readOnly(state["arrays"].cast<py::dict>());
+  return Kinematics{nullptr, state};
+}
+
+// A scalar of a Kinematics: of its run, or stored.
+template <typename F>
+auto kinematicsValue(const char* key, F of_run) {
+  return [key, of_run](const Kinematics& self) -> py::object {
+    return self.run ? py::cast(of_run(*self.run)) : self.stored[key];
+  };
+}
+
 }  // namespace
 
 void bindRuns(py::module_& m) {
   py::class_<Study>(m, "Study",
                     "The results of hdmm.study: .summary (summary.json of `hdmm run` as a dict), "
-                    "timeseries(payload_kg) (its timeseries CSV as numpy arrays).")
+                    "timeseries(payload_kg) (its timeseries CSV as numpy arrays). Pickles to "
+                    "plain data (summary_json, warnings, arrays), unpickled to a Study with "
+                    "the same API and values.")
       .def_property_readonly(
-          "summary",
-          [](Study& self) {
-            if (self.summary.is_none())
-              self.summary =
-                  py::module_::import("json").attr("loads")(pyText(self.run->summary_json));
-            return self.summary;
-          },
+          "summary", &studySummary,
           "The CLI's summary.json as a dict (the same numbers, bit for bit): units in the keys, "
           "None where undefined.")
+      .def_property_readonly("summary_json", &studySummaryJson,
+                             "The text of summary.json, as `hdmm run` writes it.")
+      .def_property_readonly("warnings", &studyWarnings,
+                             "One line per warning, as the CLI prints them after 'warning: '.")
+      .def_property_readonly("actuators", &studyActuators)
+      .def_property_readonly("payloads_kg", &studyPayloads, "The payload grid of the sweep, kg.")
       .def_property_readonly(
-          "summary_json", [](const Study& self) { return pyText(self.run->summary_json); },
-          "The text of summary.json, as `hdmm run` writes it.")
-      .def_property_readonly(
-          "warnings", [](const Study& self) { return warningList(self.run->warnings); },
-          "One line per warning, as the CLI prints them after 'warning: '.")
-      .def_property_readonly(
-          "actuators", [](const Study& self) { return actuatorNames(self.run->inputs.model); })
-      .def_property_readonly(
-          "payloads_kg",
-          [](const Study& self) {
-            const std::vector<double>& p = self.run->inputs.sweep.payloads_kg;
-            return view(self.run, p.data(), p.size(), sizeof(double));
-          },
-          "The payload grid of the sweep, kg.")
-      .def_property_readonly(
-          "series_payloads_kg",
-          [](const Study& self) {
-            py::list out;
-            for (const study::SeriesPoint& s : self.run->results.sweep.series)
-              out.append(s.payload_kg);
-            return out;
-          },
+          "series_payloads_kg", &studySeriesPayloads,
           "The payloads whose time series were kept (study.series_payloads_kg), kg.")
       .def("timeseries", &timeseries, py::arg("payload_kg"),
            "The time series at a kept payload, as the CLI's timeseries_<m>kg.csv: a dict from "
@@ -245,13 +341,9 @@ void bindRuns(py::module_& m) {
            "undefined) and <actuator>_differentiable (bool; None without the "
            "finite-difference checks).")
       .def_property_readonly(
-          "feasible",
-          [](const Study& self) {
-            const auto& sizing = self.run->results.actuators;
-            return std::all_of(sizing.begin(), sizing.end(),
-                               [](const study::ActuatorSizing& s) { return s.pass(); });
-          },
-          "Every actuator passes every limit at the largest payload of the grid.");
+          "feasible", &studyFeasible,
+          "Every actuator passes every limit at the largest payload of the grid.")
+      .def(py::pickle(&studyState, &studyFromState));
   m.def("study", &runStudy, py::arg("config"), py::kw_only(), py::arg("threads") = py::none(),
         "Runs the study of `hdmm run` on a Config: the motion, the payload sweep with exact "
         "payload derivatives, the actuator and battery sizing (no files written). threads: "
@@ -259,25 +351,37 @@ void bindRuns(py::module_& m) {
         "ConfigError as the CLI does (also for a motion the machine cannot follow).");
 
   py::class_<Kinematics>(m, "Kinematics",
-                         "The results of hdmm.kinematics: .arrays (the motion as numpy arrays).")
+                         "The results of hdmm.kinematics: .arrays (the motion as numpy arrays). "
+                         "Pickles to plain data, unpickled to a Kinematics with the same API.")
       .def_property_readonly("arrays", &kinematicsArrays,
                              "The motion of `hdmm kinematics`: t_s, tcp_ref_m, tcp_ref_v_m_s, "
                              "tcp_ref_a_m_s2, tcp_m, tcp_v_m_s, tcp_a_m_s2 (rows x 3), "
                              "jacobian_condition, and stroke_m, velocity_m_s, acceleration_m_s2, "
                              "force_N (rows x actuators, in the order of .actuators): read-only "
                              "views, no copies.")
+      .def_property_readonly("actuators",
+                             [](const Kinematics& self) {
+                               return self.run ? actuatorNames(self.run->inputs.model)
+                                               : py::list(self.stored["actuators"]);
+                             })
       .def_property_readonly(
-          "actuators", [](const Kinematics& self) { return actuatorNames(self.run->inputs.model); })
-      .def_property_readonly(
-          "payload_kg", [](const Kinematics& self) { return self.run->payload_kg; },
+          "payload_kg",
+          kinematicsValue("payload_kg", [](const KinematicsRun& r) { return r.payload_kg; }),
           "The payload of force_N, kg.")
       .def_property_readonly(
           "max_tracking_error_m",
-          [](const Kinematics& self) { return self.run->motion.max_tracking_error_m; })
-      .def_property_readonly("max_condition",
-                             [](const Kinematics& self) { return self.run->motion.max_condition; })
-      .def_property_readonly(
-          "warnings", [](const Kinematics& self) { return warningList(self.run->warnings); });
+          kinematicsValue("max_tracking_error_m",
+                          [](const KinematicsRun& r) { return r.motion.max_tracking_error_m; }))
+      .def_property_readonly("max_condition", kinematicsValue("max_condition",
+                                                              [](const KinematicsRun& r) {
+                                                                return r.motion.max_condition;
+                                                              }))
+      .def_property_readonly("warnings",
+                             [](const Kinematics& self) {
+                               return self.run ? warningList(self.run->warnings)
+                                               : py::list(self.stored["warnings"]);
+                             })
+      .def(py::pickle(&kinematicsState, &kinematicsFromState));
   m.def("kinematics", &runKinematics, py::arg("config"), py::kw_only(),
         py::arg("payload_kg") = py::none(),
         "The motion along the config's trajectory and the actuator load forces at payload_kg "
