@@ -19,7 +19,7 @@ target_link_libraries(hdmm_python PRIVATE hdmm::hdmm)
 set_target_properties(hdmm PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 # The pure-Python files, copied beside the module whenever they change.
-set(hdmm_python_files hdmm/__init__.py)
+set(hdmm_python_files hdmm/__init__.py hdmm/distributed.py)
 set(hdmm_python_copies)
 foreach(f IN LISTS hdmm_python_files)
   add_custom_command(OUTPUT "${CMAKE_CURRENT_BINARY_DIR}/${f}"

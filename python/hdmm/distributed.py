@@ -1,0 +1,153 @@
+"""Studies spread over a Dask cluster (Debian python3-distributed), identical bit for bit to
+the same studies run one after the other here.
+
+    from distributed import Client, LocalCluster
+    import hdmm, hdmm.distributed
+
+    base = hdmm.Config.from_file("configs/xs031.yaml")
+    leads = [{"emla.actuators.lift.screw.lead_m": x} for x in (0.008, 0.010, 0.012)]
+    with LocalCluster(n_workers=2, threads_per_worker=1) as cluster, Client(cluster) as client:
+        results = hdmm.distributed.map_studies(client, leads, base=base)
+    # or Client("tcp://host:8786") for a remote scheduler
+
+How the work is split. A unit is one study (a config); units are grouped into tasks of
+`chunk` units. One study per task (chunk=1, the default) is right for studies like the
+reference one (0.1 s to seconds each against about a millisecond of scheduler overhead per
+task): the scheduler balances them finely and a lost worker costs one study. Larger chunks
+pay off only for studies of a few milliseconds (short sweeps), where the per-task overhead and
+the number of keys the scheduler holds would dominate. Task keys are pure: derived from the
+content of their configs (text, name, base folder, changes) and the run options, so that the
+same study asked twice is computed once and a retried task is the same task.
+
+The workers need the same hdmm (the same build gives the same numbers) and, for configs that
+name files (trajectory.file) or were read from a relative path, the same files at the same
+paths. A worker lost mid-task (killed, out of memory) is replaced by its nanny and the task is
+run again elsewhere (Dask's distributed.scheduler.allowed-failures); a study is a pure
+function of its config, so the result does not change.
+"""
+
+import hashlib
+import pickle
+
+import distributed
+
+import hdmm
+
+__all__ = ["map_studies"]
+
+_KEEP = ("all", "summary")
+
+
+def _content_key(prefix, *parts):
+    """A task key from the content of what the task computes (pickled plain data)."""
+    digest = hashlib.sha256()
+    for part in parts:
+        digest.update(pickle.dumps(part, protocol=5))
+    return f"{prefix}-{digest.hexdigest()}"
+
+
+def _run_chunk(fn, units):
+    """A task: fn of each unit of a chunk, in order."""
+    return [fn(unit) for unit in units]
+
+
+def _map_units(client, fn, units, *, unit_keys, name, chunk=1, timeout=None):
+    """fn(unit) for every unit, on the cluster of client, as a list in the order of units.
+
+    The generic split / submit / gather of map_studies (and of other maps over pure
+    functions: fn and the units are pickled to the workers). unit_keys: one hashable plain
+    value per unit naming its content (equal keys: equal results), from which the pure task
+    keys are derived; name: the key prefix. chunk: units per task. timeout: seconds to wait
+    for the results (None: no bound). The first error of a task is raised here.
+    """
+    units = list(units)
+    unit_keys = list(unit_keys)
+    if len(unit_keys) != len(units):
+        raise ValueError(f"unit_keys: got {len(unit_keys)} keys for {len(units)} units")
+    if not (isinstance(chunk, int) and not isinstance(chunk, bool) and chunk >= 1):
+        raise ValueError(f"chunk: got {chunk!r}, expected an int >= 1 (units per task)")
+    if not units:
+        return []
+    starts = range(0, len(units), chunk)
+    chunks = [units[i:i + chunk] for i in starts]
+    keys = [_content_key(name, hdmm.__version__, hdmm.git_commit(), unit_keys[i:i + chunk])
+            for i in starts]
+    futures = client.map(_run_chunk, [fn] * len(chunks), chunks, key=keys)
+    try:
+        distributed.wait(futures, timeout=timeout)  # TimeoutError past timeout
+        done = client.gather(futures)
+    finally:
+        for future in futures:
+            future.release()
+    return [result for results in done for result in results]
+
+
+class _StudyUnit:
+    """The task function of map_studies: hdmm.study of a config, warnings not issued on the
+    worker (they are in result.warnings), the time series dropped for keep="summary"."""
+
+    def __init__(self, threads, keep):
+        self.threads = threads
+        self.keep = keep
+
+    def __call__(self, config):
+        result = hdmm._core.study(config, threads=self.threads)
+        if self.keep == "all":
+            return result
+        state = result.__getstate__()
+        state["series"] = []
+        stored = hdmm.Study.__new__(hdmm.Study)
+        stored.__setstate__(state)
+        return stored
+
+
+def _configs(configs_or_variations, base):
+    """The configs to study, every variation applied and validated here (ConfigError before
+    anything is submitted)."""
+    items = list(configs_or_variations)
+    if base is None:
+        for i, c in enumerate(items):
+            if not isinstance(c, hdmm.Config):
+                raise TypeError(f"configs_or_variations[{i}]: got {type(c)!r}, expected an "
+                                "hdmm.Config (or give base= and dicts of changes)")
+        return items
+    if not isinstance(base, hdmm.Config):
+        raise TypeError(f"base: got {type(base)!r}, expected an hdmm.Config")
+    configs = []
+    for i, changes in enumerate(items):
+        if not isinstance(changes, dict):
+            raise TypeError(f"configs_or_variations[{i}]: got {type(changes)!r}, expected a "
+                            "dict {key path: value} of changes to base")
+        c = base.copy()
+        for key, value in changes.items():
+            c.set(key, value)
+        configs.append(c)
+    return configs
+
+
+def map_studies(client, configs_or_variations, *, base=None, threads_per_study=1, keep="all",
+                chunk=1, timeout=None):
+    """hdmm.study of every config on the cluster of a distributed.Client, as a list in the
+    input order, identical bit for bit to [hdmm.study(c) for c in configs] here.
+
+    configs_or_variations: hdmm.Config objects, or, with base= an hdmm.Config, dicts
+    {key path: value} applied to a copy of base with Config.set (all validated here first:
+    a bad one raises hdmm.ConfigError before anything is submitted). threads_per_study: the
+    sweep's threads on a worker (1 with one worker thread per core; the results do not depend
+    on it). keep: "all" returns hdmm.Study results with their time series; "summary" drops the
+    time series on the workers (series_payloads_kg is then [], the rest is the same), for
+    studies whose series would dominate the traffic. chunk: studies per task (see the module
+    docs). timeout: seconds to wait for all results (None: no bound).
+
+    A study's ConfigError on a worker (a motion the machine cannot follow) is raised here as
+    hdmm.ConfigError, with its message and parts. Warnings are in each result's .warnings.
+    """
+    if keep not in _KEEP:
+        raise ValueError(f"keep: got {keep!r}, expected one of {_KEEP}")
+    if not (isinstance(threads_per_study, int) and 1 <= threads_per_study <= 256):
+        raise ValueError(f"threads_per_study: got {threads_per_study!r}, expected 1 to 256")
+    configs = _configs(configs_or_variations, base)
+    options = ("study", threads_per_study, keep)
+    return _map_units(client, _StudyUnit(threads_per_study, keep), configs,
+                      unit_keys=[(options, c.__getstate__()) for c in configs],
+                      name="hdmm-study", chunk=chunk, timeout=timeout)
