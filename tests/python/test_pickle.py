@@ -86,10 +86,12 @@ def test_config_round_trip_is_an_equal_config(changed_config, protocol):
         cfg.yaml, cfg.name, cfg.base_dir, cfg.sections)
     assert back.changes == cfg.changes
     assert len(back.changes) == 4
-    paths = list(key_paths(cfg.to_dict()))
-    assert len(paths) > 100  # every value of the reference config, not a few
-    for path in paths:
-        assert back.get(path) == cfg.get(path), path
+    assert back.to_dict() == cfg.to_dict()
+    if protocol == 5:  # every key path read one by one too (once: a few ms each)
+        paths = list(key_paths(cfg.to_dict()))
+        assert len(paths) > 100  # every value of the reference config, not a few
+        for path in paths:
+            assert back.get(path) == cfg.get(path), path
     assert back.get(LEAD) == 0.012
     # Independent of the original: a change to one leaves the other.
     back.set(LEAD, 0.02)
