@@ -1,6 +1,7 @@
 // hdmm.study and hdmm.kinematics: the runs of the CLI's `hdmm run` and `hdmm kinematics`, with
 // the GIL released while they compute, and their time series as numpy views of the results.
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <optional>
 #include <sstream>
@@ -24,6 +25,7 @@ struct StudyRun {
   io::StudyResults results;
   std::string summary_json;           // io::writeSummaryJson: the CLI's summary.json
   std::vector<std::string> warnings;  // the motion's, then the sweep's
+  double compute_s = 0;               // wall time in C++, GIL released (the Python overhead's base)
 };
 
 // A result holds its run, or, once unpickled, the plain data its accessors gave (a dict:
@@ -65,6 +67,7 @@ Study runStudy(const ConfigDocument& config, std::optional<int> threads) {
   auto run = std::make_shared<StudyRun>();
   {
     py::gil_scoped_release release;
+    const auto start = std::chrono::steady_clock::now();
     run->inputs = doc.load({.trajectory = true, .emla = true});
     IkResult motion = io::solveStudyMotion(
         doc.name(), run->inputs, [&](const std::string& w) { run->warnings.push_back(w); });
@@ -75,6 +78,8 @@ Study runStudy(const ConfigDocument& config, std::optional<int> threads) {
     io::writeSummaryJson(summary, report);
     run->summary_json = summary.str();
     for (const std::string& w : run->results.sweep.warnings) run->warnings.push_back(w);
+    run->compute_s =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   }
   return Study{std::move(run), py::none(), py::none()};
 }
@@ -250,6 +255,10 @@ py::list studySeriesPayloads(const Study& self) {
   return out;
 }
 
+double studyComputeSeconds(const Study& self) {
+  return self.run ? self.run->compute_s : self.stored["compute_s"].cast<double>();
+}
+
 bool studyFeasible(const Study& self) {
   if (!self.run) return self.stored["feasible"].cast<bool>();
   const auto& sizing = self.run->results.actuators;
@@ -271,12 +280,13 @@ py::dict studyState(const Study& self) {
   return py::dict(
       py::arg("summary_json") = studySummaryJson(self), py::arg("warnings") = studyWarnings(self),
       py::arg("actuators") = studyActuators(self), py::arg("payloads_kg") = studyPayloads(self),
-      py::arg("series") = series, py::arg("feasible") = studyFeasible(self));
+      py::arg("series") = series, py::arg("feasible") = studyFeasible(self),
+      py::arg("compute_s") = studyComputeSeconds(self));
 }
 
 Study studyFromState(const py::dict& state) {
   for (const char* key :
-       {"summary_json", "warnings", "actuators", "payloads_kg", "series", "feasible"})
+       {"summary_json", "warnings", "actuators", "payloads_kg", "series", "feasible", "compute_s"})
     if (!state.contains(key))
       throw py::value_error(std::string("a pickled hdmm.Study without ") + key);
   state["payloads_kg"].attr("setflags")(py::arg("write") = false);
@@ -343,6 +353,9 @@ void bindRuns(py::module_& m) {
       .def_property_readonly(
           "feasible", &studyFeasible,
           "Every actuator passes every limit at the largest payload of the grid.")
+      .def_property_readonly("compute_s", &studyComputeSeconds,
+                             "The wall time of the study in C++ (config loading to summary), s: "
+                             "what hdmm.study spent with the GIL released.")
       .def(py::pickle(&studyState, &studyFromState));
   m.def("study", &runStudy, py::arg("config"), py::kw_only(), py::arg("threads") = py::none(),
         "Runs the study of `hdmm run` on a Config: the motion, the payload sweep with exact "

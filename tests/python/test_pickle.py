@@ -137,6 +137,8 @@ def test_study_round_trip_has_the_same_values(changed_study, protocol):
     back = round_trip(changed_study, protocol)
     assert isinstance(back, hdmm.Study)
     same_study(changed_study, back)
+    # The C++ time of the run it came from (not of the unpickling).
+    assert back.compute_s == changed_study.compute_s > 0
     # Some efficiencies are undefined (NaN): equal_nan above compared them.
     assert np.isnan(back.timeseries(0)["lift_efficiency_dc"]).any()
     # An unpickled study pickles again to the same data.
@@ -148,7 +150,7 @@ def test_study_round_trip_has_the_same_values(changed_study, protocol):
 def test_study_pickles_to_plain_data(changed_study):
     state = changed_study.__getstate__()
     assert set(state) == {"summary_json", "warnings", "actuators", "payloads_kg", "series",
-                          "feasible"}
+                          "feasible", "compute_s"}
     assert isinstance(state["summary_json"], str)
     assert [m for m, _ in state["series"]] == [0.0, 50.0]
     # Plain data only: it unpickles without the C++ result types (only numpy needed).
