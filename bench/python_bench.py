@@ -1,9 +1,9 @@
 """Benchmarks of the Python package (issue 14), beside the C++ ones of hdmm_bench:
 
   overhead  the Python overhead of a 201-payload study (configs/xs031.yaml with the payload grid
-            0 to 200 kg by 1 kg) over its C++ call: the wall time of hdmm.study against the
-            time the binding spent in C++ with the GIL released (Study.compute_s), median of
-            the repetitions;
+            0 to 200 kg by 1 kg) over its C++ call: the wall time of hdmm.study and of reading
+            its summary as a dict against the time the binding spent in C++ with the GIL
+            released (Study.compute_s), median of the repetitions;
   threads   two studies in two Python threads against the same two one after the other, on
             one thread each: the wall-time speed-up, median of the repetitions. Run once with
             glibc's default heap and once with freed memory kept in the heap (GLIBC_TUNABLES,
@@ -49,12 +49,13 @@ def overhead(repetitions):
     for _ in range(repetitions):
         start = time.perf_counter()
         result = study(cfg, 1)
+        assert result.summary["sizing"]  # summary.json parsed into a dict (1.5 MB of text)
         wall = time.perf_counter() - start
         walls.append(wall)
         inside.append(result.compute_s)
         ratios.append(wall / result.compute_s - 1)
-    print(f"overhead: 201-payload study, {repetitions} repetitions: hdmm.study "
-          f"{statistics.median(walls) * 1e3:.1f} ms, of which C++ "
+    print(f"overhead: 201-payload study, {repetitions} repetitions: hdmm.study and its "
+          f"summary {statistics.median(walls) * 1e3:.1f} ms, of which C++ "
           f"{statistics.median(inside) * 1e3:.1f} ms; Python overhead "
           f"{statistics.median(ratios) * 100:.2f} % (median; max "
           f"{max(ratios) * 100:.2f} %)")

@@ -29,6 +29,7 @@ function of its config, so the result does not change.
 import hashlib
 import pickle
 
+import cloudpickle
 import distributed
 
 import hdmm
@@ -84,14 +85,19 @@ def _map_units(client, fn, units, *, unit_keys, name, chunk=1, timeout=None):
 
 class _StudyUnit:
     """The task function of map_studies: hdmm.study of a config, warnings not issued on the
-    worker (they are in result.warnings), the time series dropped for keep="summary"."""
+    worker (they are in result.warnings), the time series dropped for keep="summary", then
+    extract(result) when there is an extract."""
 
-    def __init__(self, threads, keep):
+    def __init__(self, threads, keep, extract):
         self.threads = threads
         self.keep = keep
+        self.extract = extract
 
     def __call__(self, config):
-        result = hdmm._core.study(config, threads=self.threads)
+        result = self._kept(hdmm._core.study(config, threads=self.threads))
+        return result if self.extract is None else self.extract(result)
+
+    def _kept(self, result):
         if self.keep == "all":
             return result
         state = result.__getstate__()
@@ -126,7 +132,7 @@ def _configs(configs_or_variations, base):
 
 
 def map_studies(client, configs_or_variations, *, base=None, threads_per_study=1, keep="all",
-                chunk=1, timeout=None):
+                extract=None, chunk=1, timeout=None):
     """hdmm.study of every config on the cluster of a distributed.Client, as a list in the
     input order, identical bit for bit to [hdmm.study(c) for c in configs] here.
 
@@ -136,8 +142,12 @@ def map_studies(client, configs_or_variations, *, base=None, threads_per_study=1
     sweep's threads on a worker (1 with one worker thread per core; the results do not depend
     on it). keep: "all" returns hdmm.Study results with their time series; "summary" drops the
     time series on the workers (series_payloads_kg is then [], the rest is the same), for
-    studies whose series would dominate the traffic. chunk: studies per task (see the module
-    docs). timeout: seconds to wait for all results (None: no bound).
+    studies whose series would dominate the traffic. extract: a function of an hdmm.Study, run
+    on the workers, whose value is returned instead of the study (for example the battery
+    energy per cycle at the largest payload), for studies so many that even their summaries
+    would not fit here (docs/scaling.md); it must be picklable by cloudpickle (a lambda is).
+    chunk: studies per task (see the module docs). timeout: seconds to wait for all results
+    (None: no bound).
 
     A study's ConfigError on a worker (a motion the machine cannot follow) is raised here as
     hdmm.ConfigError, with its message and parts. Warnings are in each result's .warnings.
@@ -146,8 +156,12 @@ def map_studies(client, configs_or_variations, *, base=None, threads_per_study=1
         raise ValueError(f"keep: got {keep!r}, expected one of {_KEEP}")
     if not (isinstance(threads_per_study, int) and 1 <= threads_per_study <= 256):
         raise ValueError(f"threads_per_study: got {threads_per_study!r}, expected 1 to 256")
+    if extract is not None and not callable(extract):
+        raise TypeError(f"extract: got {type(extract)!r}, expected a function of an hdmm.Study")
     configs = _configs(configs_or_variations, base)
-    options = ("study", threads_per_study, keep)
-    return _map_units(client, _StudyUnit(threads_per_study, keep), configs,
+    # The extract's pickled code is part of what a task computes, so of its key.
+    options = ("study", threads_per_study, keep,
+               None if extract is None else cloudpickle.dumps(extract))
+    return _map_units(client, _StudyUnit(threads_per_study, keep, extract), configs,
                       unit_keys=[(options, c.__getstate__()) for c in configs],
                       name="hdmm-study", chunk=chunk, timeout=timeout)

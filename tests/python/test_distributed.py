@@ -82,6 +82,30 @@ def test_configs_in_chunks_and_summaries_only(client):
     assert got[0].summary_json == got[-1].summary_json
 
 
+def test_extract_returns_its_values_of_the_local_studies(client):
+    base = short_config()
+    variations = [{LEAD: x} for x in LEADS]
+
+    def cycle_energy_J(study):  # at the largest payload of the grid
+        return study.summary["sizing"]["battery"][-1]["cycle_energy_J"]
+
+    got = hdmm.distributed.map_studies(client, variations, base=base, extract=cycle_energy_J,
+                                       timeout=WAIT_S)
+    local = []
+    for x in LEADS:
+        c = base.copy()
+        c.set(LEAD, x)
+        local.append(cycle_energy_J(hdmm.study(c)))
+    assert got == local  # floats from the same JSON text: bit for bit
+    assert len(set(got)) == len(LEADS)
+    # Another extract of the same studies is another task (its code is in the key).
+    firsts = hdmm.distributed.map_studies(client, variations, base=base, timeout=WAIT_S,
+                                          extract=lambda s: s.summary["sizing"]["battery"][0])
+    assert [f["cycle_energy_J"] for f in firsts] != got
+    with pytest.raises(TypeError, match="extract: got"):
+        hdmm.distributed.map_studies(client, variations, base=base, extract=3)
+
+
 def test_bad_variation_raises_before_anything_is_submitted():
     class NoCluster:
         def map(self, *args, **kwargs):
