@@ -18,9 +18,9 @@
 #include "hdmm/io/select_config.hpp"
 #include "hdmm/io/selection_output.hpp"
 #include "hdmm/io/selection_report.hpp"
+#include "hdmm/io/selection_run.hpp"
 #include "interrupt.hpp"
 #include "output_dir.hpp"
-#include "select_search.hpp"
 #include "staging_dir.hpp"
 #include "study_inputs.hpp"
 
@@ -31,12 +31,6 @@ std::string shown(double v, const char* format) {
   if (!std::isfinite(v)) return "-";
   std::array<char, 48> b{};
   std::snprintf(b.data(), b.size(), format, v);
-  return b.data();
-}
-
-std::string designFileName(std::size_t rank) {
-  std::array<char, 40> b{};
-  std::snprintf(b.data(), b.size(), "design_%03zu.yaml", rank);
   return b.data();
 }
 
@@ -174,44 +168,11 @@ int runSelect(const SelectArgs& args) {
   throwIfInterrupted();
   const IkResult& motion = *solved;
 
-  io::SelectionReport report;
-  report.config_file = args.config;
-  report.catalogue_folder = args.catalogue;
-  report.method = options.search == io::SearchMethod::Nsga2 ? "nsga2" : "exhaustive";
-  report.payload_kg = in.sweep.payloads_kg.back();  // the worst of the range: its largest
-  report.required_life_h = options.required_life_h;
-  report.objectives = options.objectives;
-  selection::SelectionProblem problem = selection::selectionProblem(
-      in.model, motion, in.emlas, report.payload_kg, options.required_life_h);
-  problem.emla_options = in.sweep.emla;
-  problem.metric_options = in.sweep.metrics;
-  if (std::ranges::find(options.objectives, selection::Objective::ShiftEnergy) !=
-      options.objectives.end()) {
-    problem.payload_mix = options.payload_mix;
-    problem.battery = in.battery;
-  }
-  if (options.duty_strokes) selection::sizeForDutyStrokes(problem);
-  for (selection::ActuatorSlot& slot : problem.slots) {
-    slot.body.layout = options.layout;
-    slot.mounting.buckling_fixity = options.buckling_fixity;
-    slot.mounting.whirling_support = options.whirling_support;
-  }
-  const auto searched = std::chrono::steady_clock::now();
-  SearchOutcome found = searchDesigns(problem, catalogue, options, interruptCheck());
-  report.search_s =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - searched).count();
+  const selection::SelectionProblem problem = io::studySelectionProblem(in, motion, options);
+  const io::SelectionRun run =
+      io::runSelection(problem, catalogue, options, args.config, args.catalogue, interruptCheck());
   throwIfInterrupted();
-  report.candidates = found.candidates;
-  report.evaluated = found.evaluated;
-  report.feasible = found.feasible;
-  report.evaluations_passed = found.evaluations_passed;
-  report.rejected = std::move(found.rejected);
-  report.designs = std::move(found.designs);
-  report.closest = std::move(found.closest);
-  report.exact = found.exact;
-  report.search_notes = std::move(found.search_notes);
-  for (std::size_t i = 0; i < report.designs.size(); ++i)
-    if (report.designs[i].on_front) report.designs[i].config_file = designFileName(i + 1);
+  const io::SelectionReport& report = run.report;
 
   const int written = commitOrReport([&] {
     StagingDir& staged = *staging;

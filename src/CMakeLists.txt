@@ -101,6 +101,7 @@ add_library(hdmm_select
   io/design_config.cpp
   io/selection_output.cpp
   io/selection_report.cpp
+  io/selection_run.cpp
 )
 add_library(hdmm::select ALIAS hdmm_select)
 # NSGA-II (select/nsga2_search.cpp); pagmo brings Boost and TBB.

@@ -55,7 +55,10 @@ std::vector<selection::ShiftPayload> payloadMix(const YamlReader& r, double chec
 }  // namespace
 
 SelectionOptions loadSelectionOptions(const std::string& file, double checked_payload_kg) {
-  const YamlReader config = YamlReader::fromFile(file);
+  return loadSelectionOptions(YamlReader::fromFile(file), checked_payload_kg);
+}
+
+SelectionOptions loadSelectionOptions(const YamlReader& config, double checked_payload_kg) {
   if (!config.has("selection"))
     config.fail("selection", "a selection section (at least its required_life_h)");
   const YamlReader r = config.child("selection");

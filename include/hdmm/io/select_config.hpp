@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "hdmm/io/yaml_reader.hpp"
 #include "hdmm/select/emla_body_model.hpp"
 #include "hdmm/select/objectives.hpp"
 #include "hdmm/select/part_checks.hpp"
@@ -37,5 +38,7 @@ struct SelectionOptions {
 // checks are made at (the largest of the study's grid), bounds the payload mix: a cycle with a
 // heavier payload would go unchecked.
 SelectionOptions loadSelectionOptions(const std::string& config_file, double checked_payload_kg);
+// The same from a config already parsed (a changed io::ConfigDocument's root()).
+SelectionOptions loadSelectionOptions(const YamlReader& config, double checked_payload_kg);
 
 }  // namespace hdmm::io
