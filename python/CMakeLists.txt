@@ -11,12 +11,12 @@ find_package(pybind11 2.10 CONFIG REQUIRED)
 
 set(hdmm_package_dir "${CMAKE_CURRENT_BINARY_DIR}/hdmm")
 pybind11_add_module(hdmm_python MODULE NO_EXTRAS
-  src/module.cpp src/config_binding.cpp src/runs_binding.cpp)
+  src/module.cpp src/config_binding.cpp src/runs_binding.cpp src/select_binding.cpp)
 set_target_properties(hdmm_python PROPERTIES OUTPUT_NAME _core
   LIBRARY_OUTPUT_DIRECTORY "${hdmm_package_dir}")
-target_link_libraries(hdmm_python PRIVATE hdmm::hdmm)
-# The static library goes into a shared module.
-set_target_properties(hdmm PROPERTIES POSITION_INDEPENDENT_CODE ON)
+target_link_libraries(hdmm_python PRIVATE hdmm::hdmm hdmm::select)
+# The static libraries go into a shared module.
+set_target_properties(hdmm hdmm_select PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 # The pure-Python files, copied beside the module whenever they change.
 set(hdmm_python_files hdmm/__init__.py)

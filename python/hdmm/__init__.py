@@ -10,6 +10,8 @@ the same numbers. SI units throughout; every key and column names its unit.
     result = hdmm.study(cfg)                             # the GIL is released meanwhile
     result.summary["sizing"]["battery"][-1]["capacity_Wh"]
     result.timeseries(200)["lift_power_W"]               # numpy, no copy
+    sel = hdmm.select(cfg, "catalogue")                  # hdmm select's search
+    sel.front[0]["energy_J"], sel.front[0]["parts"]["lift"]["motor"]
 
 Bad input raises hdmm.ConfigError with the CLI's one-line message.
 """
@@ -18,13 +20,13 @@ import os as _os
 import warnings as _warnings
 
 from hdmm import _core
-from hdmm._core import Config, ConfigError, Kinematics, Study
+from hdmm._core import Config, ConfigError, Kinematics, Selection, Study
 
 __version__ = _core.__version__
 git_commit = _core.git_commit
 
-__all__ = ["Config", "ConfigError", "ConfigView", "HdmmWarning", "Kinematics", "Study",
-           "kinematics", "study"]
+__all__ = ["Config", "ConfigError", "ConfigView", "HdmmWarning", "Kinematics", "Selection",
+           "SelectionProblem", "Study", "evaluate_candidates", "kinematics", "select", "study"]
 
 
 class HdmmWarning(UserWarning):
@@ -137,3 +139,91 @@ def kinematics(config, payload_kg=None):
     result = _core.kinematics(_config(config, emla=False), payload_kg=payload_kg)
     _warn(result.warnings)
     return result
+
+
+class SelectionProblem:
+    """The selection problem of `hdmm select` for a Config (or a config file) with a selection
+    section and a catalogue folder (motors.yaml, gearheads.yaml, screws.yaml), set up once: the
+    study's motion, the checks at the largest payload of the study's grid (.payload_kg, kg).
+    Setting it up is the expensive part; select() and evaluate() reuse it.
+
+    It pickles as its inputs (the config's YAML text and changes, the catalogue folder as an
+    absolute path) and is set up again when unpickled, e.g. on another process.
+    Raises ConfigError with the CLI's one-line message for a bad config or catalogue.
+    """
+
+    def __init__(self, config, catalogue_folder):
+        config = _config(config).copy()
+        self._config = config
+        self._catalogue = _os.fspath(catalogue_folder)
+        self._core = _core.SelectionProblem(config, self._catalogue)
+        _warn(self._core.warnings)
+
+    @property
+    def actuators(self):
+        """The actuators' names, in the machine's order."""
+        return self._core.actuators
+
+    @property
+    def payload_kg(self):
+        """The payload the checks are made at, kg."""
+        return self._core.payload_kg
+
+    def select(self, search=None):
+        """Searches the catalogue as `hdmm select` does; search: "exhaustive", "nsga2" or None
+        (the config's). Returns an hdmm.Selection. Ctrl-C stops the search."""
+        return self._core.select(search=search)
+
+    def evaluate(self, candidates):
+        """Evaluates part choices: a candidate is a dict from every actuator's name to its
+        parts' catalogue ids, (motor, gearhead, screw) or {"motor": ..., "gearhead": ...,
+        "screw": ...} (a design's "parts"). Given one candidate, returns one dict; given a
+        sequence, a list. Each dict: feasible, energy_J (per cycle at the battery, J),
+        peak_dc_power_W, shift_energy_J (J; 0 unless shift_energy_J is an objective), mass_kg,
+        price_EUR, binding (the check of the highest utilisation, "lift: thermal"),
+        binding_utilisation_percent, parts, and per actuator (actuators) its energy_J per cycle,
+        mass_kg, price_EUR, pass and checks_utilisation_percent (by check key, %). An unknown actuator or part id raises
+        ValueError naming the actuator, the field and the id."""
+        if isinstance(candidates, dict):
+            return self._core.evaluate([candidates])[0]
+        return self._core.evaluate(candidates)
+
+    def __reduce__(self):
+        c = self._config
+        base_dir = c.base_dir or _os.path.dirname(_os.path.abspath(c.name))
+        return (_rebuild_selection_problem,
+                (c.yaml, c.name, base_dir, c.changes, _os.path.abspath(self._catalogue)))
+
+    def __repr__(self):
+        return f"hdmm.SelectionProblem({self._config.name!r}, {self._catalogue!r})"
+
+
+def _rebuild_selection_problem(yaml, name, base_dir, changes, catalogue_folder):
+    config = Config.from_yaml(yaml, base_dir=base_dir, name=name)
+    for key, value in changes:
+        config.set(key, value)
+    return SelectionProblem(config, catalogue_folder)
+
+
+def select(config, catalogue_folder, *, search=None):
+    """`hdmm select` on a Config (or a config file) and a catalogue folder, no files written:
+    every actuator's motor, gearhead and screw for the study's duty at its largest payload.
+    search: "exhaustive", "nsga2" or None (the config's selection.search). The GIL is released
+    during the search; Ctrl-C stops it.
+
+    Returns an hdmm.Selection: .summary is the CLI's selection.json as a dict (bit for bit, but
+    search_s, the search's wall time in s), .designs the kept feasible designs best first
+    (dicts: rank, on_front, config, feasible, energy_J per cycle in J, mass_kg, price_EUR,
+    peak_dc_power_W, shift_energy_J, binding, binding_utilisation_percent in %, parts by
+    actuator, actuators' checks), .front those on the Pareto front, .closest the least
+    infeasible candidate when none is feasible (else None), .exact, .search_notes, .feasible.
+    Raises ConfigError with the CLI's one-line message for a bad config or catalogue.
+    """
+    return SelectionProblem(config, catalogue_folder).select(search=search)
+
+
+def evaluate_candidates(config, catalogue_folder, candidates):
+    """Evaluates part choices on the selection problem of `hdmm select` (set up once for all of
+    them): see SelectionProblem.evaluate. For many calls on one config, make a
+    SelectionProblem once and call its evaluate()."""
+    return SelectionProblem(config, catalogue_folder).evaluate(candidates)

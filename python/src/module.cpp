@@ -14,6 +14,11 @@ py::str pyText(const std::string& text) {
   return py::reinterpret_steal<py::str>(s);
 }
 
+void checkPythonSignals() {
+  const py::gil_scoped_acquire gil;
+  if (PyErr_CheckSignals() != 0) throw py::error_already_set();
+}
+
 py::array view(const std::shared_ptr<const void>& owner, const double* first, std::size_t rows,
                std::size_t row_stride, std::size_t columns) {
   std::vector<py::ssize_t> shape{static_cast<py::ssize_t>(rows)};
@@ -81,10 +86,13 @@ void defineConfigError(py::module_& m) {
 }  // namespace hdmm::python
 
 PYBIND11_MODULE(_core, m) {
-  m.doc() = "The C++ core of hdmm: configs validated by the CLI's loader, studies and motions.";
+  m.doc() =
+      "The C++ core of hdmm: configs validated by the CLI's loader, studies, motions and "
+      "selections.";
   m.attr("__version__") = hdmm::version();
   m.def("git_commit", &hdmm::gitCommit, "The git commit hdmm was built from (or 'unknown').");
   hdmm::python::defineConfigError(m);
   hdmm::python::bindConfig(m);
   hdmm::python::bindRuns(m);
+  hdmm::python::bindSelect(m);
 }

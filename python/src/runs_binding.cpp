@@ -50,10 +50,7 @@ int threadCount(const std::optional<int>& threads) {
 }
 
 // Called between payloads on the calling thread: Ctrl-C in Python stops the sweep.
-void checkSignals(std::size_t, std::size_t) {
-  const py::gil_scoped_acquire gil;
-  if (PyErr_CheckSignals() != 0) throw py::error_already_set();
-}
+void checkSignals(std::size_t, std::size_t) { checkPythonSignals(); }
 
 Study runStudy(const ConfigDocument& config, std::optional<int> threads) {
   const ConfigDocument doc = config;  // a copy: the caller's may change while this runs
