@@ -7,11 +7,10 @@
 #include <iostream>
 
 #include "commands.hpp"
-#include "hdmm/dynamics/actuator_loads.hpp"
 #include "hdmm/emla/envelope.hpp"
 #include "hdmm/io/emla_csv.hpp"
+#include "hdmm/io/emla_run.hpp"
 #include "hdmm/io/study_config.hpp"
-#include "hdmm/study/actuator_duty.hpp"
 #include "interrupt.hpp"
 #include "output_dir.hpp"
 #include "staging_dir.hpp"
@@ -56,25 +55,17 @@ int runEmla(const EmlaArgs& args) {
   const auto solved = motionOrReport(args.config, in);
   if (!solved) return kExitBadInput;
   throwIfInterrupted();
-  const IkResult& motion = *solved;
-  const auto forces = actuatorLoads(in.model, motion, payload);
-  emla::EvaluationOptions options;
-  options.regeneration_to_battery = !args.no_regeneration;
-  const auto series = study::evaluateActuators(in.model, in.emlas, motion, forces, options);
+  const io::EmlaRun run = io::runEmla(in, *solved, payload, !args.no_regeneration);
   throwIfInterrupted();
-  std::vector<double> t(motion.samples.size());
-  for (std::size_t k = 0; k < t.size(); ++k) t[k] = motion.samples[k].t_s;
+  const std::vector<double>& t = run.t_s;
   const int written = writeResults(*target, [&](const std::filesystem::path& dir) {
     for (int a = 0; a < in.model.nq(); ++a) {
       throwIfInterrupted();
-      std::vector<double> f(t.size()), v(t.size());
-      for (std::size_t k = 0; k < t.size(); ++k) {
-        f[k] = forces[k][a];
-        v[k] = motion.samples[k].qd_m_s[a];
-      }
-      const auto& s = series[static_cast<std::size_t>(a)];
+      const auto i = static_cast<std::size_t>(a);
       writeAtomically(dir / ("emla_" + in.model.actuators[a].name + ".csv"),
-                      [&](std::ostream& out) { io::writeEmlaCsv(out, t, f, v, s); });
+                      [&](std::ostream& out) {
+                        io::writeEmlaCsv(out, t, run.force_N[i], run.speed_m_s[i], run.series[i]);
+                      });
     }
   });
   if (written != 0) return written;
@@ -83,7 +74,7 @@ int runEmla(const EmlaArgs& args) {
       "current, voltage, speed):\n",
       payload, t.size());
   for (int a = 0; a < in.model.nq(); ++a) {
-    const auto& s = series[static_cast<std::size_t>(a)];
+    const auto& s = run.series[static_cast<std::size_t>(a)];
     const emla::EnvelopeUse u = emla::envelopeUse(in.emlas[static_cast<std::size_t>(a)], s);
     double energy = 0;
     for (std::size_t k = 0; k + 1 < s.size(); ++k)

@@ -61,6 +61,7 @@ add_library(hdmm
   io/figures.cpp
   io/gnuplot_runner.cpp
   io/emla_csv.cpp
+  io/emla_run.cpp
   io/csv_number.cpp
   io/study_output.cpp
   io/study_figures.cpp

@@ -2,6 +2,7 @@
 // Time series of one EMLA along a duty cycle: load side, motor, dq currents and voltages,
 // line quantities, powers, every loss and stored-energy rate, and the envelope flags with
 // their reasons. Column names carry their units.
+#include <array>
 #include <ostream>
 #include <string>
 #include <vector>
@@ -9,6 +10,14 @@
 #include "hdmm/emla/drivetrain.hpp"
 
 namespace hdmm::io {
+
+// The columns of an EMLA sample, by name, in the CSV's order after t_s, force_N and speed_m_s
+// (then come field_weakening and envelope).
+struct EmlaSampleColumn {
+  const char* name;
+  double emla::EmlaSample<double>::*field;
+};
+extern const std::array<EmlaSampleColumn, 28> kEmlaSampleColumns;
 
 // "current_limit|speed_limit", or "" inside the envelope.
 std::string envelopeReasons(unsigned flags);
