@@ -11,7 +11,8 @@ find_package(pybind11 2.10 CONFIG REQUIRED)
 
 set(hdmm_package_dir "${CMAKE_CURRENT_BINARY_DIR}/hdmm")
 pybind11_add_module(hdmm_python MODULE NO_EXTRAS
-  src/module.cpp src/config_binding.cpp src/runs_binding.cpp src/select_binding.cpp)
+  src/module.cpp src/config_binding.cpp src/runs_binding.cpp src/select_binding.cpp
+  src/emla_binding.cpp)
 set_target_properties(hdmm_python PROPERTIES OUTPUT_NAME _core
   LIBRARY_OUTPUT_DIRECTORY "${hdmm_package_dir}")
 target_link_libraries(hdmm_python PRIVATE hdmm::hdmm hdmm::select)

@@ -20,13 +20,14 @@ import os as _os
 import warnings as _warnings
 
 from hdmm import _core
-from hdmm._core import Config, ConfigError, Kinematics, Selection, Study
+from hdmm._core import Config, ConfigError, Emla, Kinematics, Selection, Study
 
 __version__ = _core.__version__
 git_commit = _core.git_commit
 
-__all__ = ["Config", "ConfigError", "ConfigView", "HdmmWarning", "Kinematics", "Selection",
-           "SelectionProblem", "Study", "evaluate_candidates", "kinematics", "select", "study"]
+__all__ = ["Config", "ConfigError", "ConfigView", "Emla", "HdmmWarning", "Kinematics",
+           "Selection", "SelectionProblem", "Study", "emla", "evaluate_candidates", "kinematics",
+           "select", "study"]
 
 
 class HdmmWarning(UserWarning):
@@ -137,6 +138,20 @@ def kinematics(config, payload_kg=None):
     acceleration_m_s2 and force_N (rows x actuators, in the order of .actuators).
     """
     result = _core.kinematics(_config(config, emla=False), payload_kg=payload_kg)
+    _warn(result.warnings)
+    return result
+
+
+def emla(config, payload_kg=None, regeneration_to_battery=True):
+    """Every actuator's EMLA along the config's motion at payload_kg (default: the machine's
+    payload, kg), as `hdmm emla` computes it; regeneration_to_battery=False sends regenerated
+    power to a brake resistor (the CLI's --no-regeneration). Returns an hdmm.Emla: .series maps
+    each actuator's name to the columns of the CLI's emla_<actuator>.csv (units in the names:
+    t_s, force_N, speed_m_s, ..., current_A, voltage_V, battery_power_W, every loss in W,
+    field_weakening as bool, envelope as str) as read-only numpy arrays.
+    """
+    result = _core.emla(_config(config), payload_kg=payload_kg,
+                        regeneration_to_battery=regeneration_to_battery)
     _warn(result.warnings)
     return result
 

@@ -15,6 +15,7 @@ namespace py = pybind11;
 void bindConfig(py::module_& m);  // hdmm.Config (config_binding.cpp)
 void bindRuns(py::module_& m);    // hdmm.study, hdmm.kinematics (runs_binding.cpp)
 void bindSelect(py::module_& m);  // hdmm.select, hdmm.SelectionProblem (select_binding.cpp)
+void bindEmla(py::module_& m);    // hdmm.emla (emla_binding.cpp)
 
 // A CancellationCheck for work with the GIL released, called on the calling thread: takes the
 // GIL and raises what a pending signal raised (Ctrl-C: KeyboardInterrupt) to stop the work.

@@ -95,4 +95,5 @@ PYBIND11_MODULE(_core, m) {
   hdmm::python::bindConfig(m);
   hdmm::python::bindRuns(m);
   hdmm::python::bindSelect(m);
+  hdmm::python::bindEmla(m);
 }

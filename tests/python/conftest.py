@@ -20,6 +20,23 @@ REFERENCE = REPO / "configs" / "xs031.yaml"
 CLI_TIMEOUT_S = 300  # a bound on each CLI run, so that a hung run fails its test
 
 
+def short_reference_text():
+    """The reference config on the short duty of the CLI's selection tests
+    (tests/app/test_select_command.cpp): one turn of the spiral at 500 Hz, payloads 0 and
+    200 kg, without its selection section."""
+    text = REFERENCE.read_text(encoding="utf-8")
+    text = text[:text.index("\nselection:") + 1]
+    for old, new in [("payload_grid_kg: {from: 0, to: 200, step: 10}",
+                      "payload_grid_kg: {from: 0, to: 200, step: 200}"),
+                     ("series_payloads_kg: [0, 50, 100, 150, 200]", "series_payloads_kg: [200]"),
+                     ("turns: 4", "turns: 1"),
+                     ("duration_s: 25.132741228718345", "duration_s: 6.283185307179586"),
+                     ("sample_rate_hz: 1000", "sample_rate_hz: 500")]:
+        assert old in text, old
+        text = text.replace(old, new, 1)
+    return text
+
+
 def run_cli(args, cwd):
     """Runs `hdmm ARGS` in cwd; returns the completed process (stdout, stderr as text)."""
     assert CLI.is_file(), f"the CLI is not built: {CLI}"

@@ -11,7 +11,7 @@ import shutil
 import pytest
 
 import hdmm
-from conftest import REFERENCE, REPO, cli_error, read_csv, run_cli
+from conftest import REPO, cli_error, read_csv, run_cli, short_reference_text
 
 CATALOGUE = REPO / "tests" / "data" / "catalogue" / "small"
 BAD_CATALOGUES = REPO / "tests" / "data" / "bad_catalogues"
@@ -23,19 +23,9 @@ CSV_RTOL = 5e-10 * (1 + 1e-6)
 
 
 def short_selection_text(selection):
-    """The reference config on the short duty of tests/app/test_select_command.cpp, with
-    `selection` as its selection section."""
-    text = REFERENCE.read_text(encoding="utf-8")
-    text = text[:text.index("\nselection:") + 1]
-    for old, new in [("payload_grid_kg: {from: 0, to: 200, step: 10}",
-                      "payload_grid_kg: {from: 0, to: 200, step: 200}"),
-                     ("series_payloads_kg: [0, 50, 100, 150, 200]", "series_payloads_kg: [200]"),
-                     ("turns: 4", "turns: 1"),
-                     ("duration_s: 25.132741228718345", "duration_s: 6.283185307179586"),
-                     ("sample_rate_hz: 1000", "sample_rate_hz: 500")]:
-        assert old in text, old
-        text = text.replace(old, new, 1)
-    return text + "selection:\n" + selection
+    """The short reference duty (conftest.short_reference_text) with `selection` as its
+    selection section."""
+    return short_reference_text() + "selection:\n" + selection
 
 
 @pytest.fixture(scope="session")
