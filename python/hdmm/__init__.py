@@ -10,7 +10,7 @@ the same numbers. SI units throughout; every key and column names its unit.
     result = hdmm.study(cfg)                             # the GIL is released meanwhile
     result.summary["sizing"]["battery"][-1]["capacity_Wh"]
     result.timeseries(200)["lift_power_W"]               # numpy, no copy
-    sel = hdmm.select(cfg, "catalogue")                  # hdmm select's search
+    sel = hdmm.select(cfg, "catalogues/sample")          # hdmm select's search
     sel.front[0]["energy_J"], sel.front[0]["parts"]["lift"]["motor"]
 
 Bad input raises hdmm.ConfigError with the CLI's one-line message.
