@@ -162,8 +162,8 @@ class SelectionProblem:
     study's motion, the checks at the largest payload of the study's grid (.payload_kg, kg).
     Setting it up is the expensive part; select() and evaluate() reuse it.
 
-    It pickles as its inputs (the config's YAML text and changes, the catalogue folder as an
-    absolute path) and is set up again when unpickled, e.g. on another process.
+    It pickles as its inputs (the Config, as its text and changes, and the catalogue folder as
+    an absolute path) and is set up again when unpickled, e.g. on another process.
     Raises ConfigError with the CLI's one-line message for a bad config or catalogue.
     """
 
@@ -196,28 +196,20 @@ class SelectionProblem:
         sequence, a list. Each dict: feasible, energy_J (per cycle at the battery, J),
         peak_dc_power_W, shift_energy_J (J; 0 unless shift_energy_J is an objective), mass_kg,
         price_EUR, binding (the check of the highest utilisation, "lift: thermal"),
-        binding_utilisation_percent, parts, and per actuator (actuators) its energy_J per cycle,
-        mass_kg, price_EUR, pass and checks_utilisation_percent (by check key, %). An unknown actuator or part id raises
-        ValueError naming the actuator, the field and the id."""
+        binding_utilisation_percent, parts, and per actuator (actuators) its energy_J per
+        cycle, mass_kg, price_EUR, pass and checks_utilisation_percent (by check key, %). An
+        unknown actuator or part id raises ValueError naming the actuator, the field and the
+        id."""
         if isinstance(candidates, dict):
             return self._core.evaluate([candidates])[0]
         return self._core.evaluate(candidates)
 
     def __reduce__(self):
-        c = self._config
-        base_dir = c.base_dir or _os.path.dirname(_os.path.abspath(c.name))
-        return (_rebuild_selection_problem,
-                (c.yaml, c.name, base_dir, c.changes, _os.path.abspath(self._catalogue)))
+        # The Config pickles as its text and changes; the problem is set up again from them.
+        return (SelectionProblem, (self._config, _os.path.abspath(self._catalogue)))
 
     def __repr__(self):
         return f"hdmm.SelectionProblem({self._config.name!r}, {self._catalogue!r})"
-
-
-def _rebuild_selection_problem(yaml, name, base_dir, changes, catalogue_folder):
-    config = Config.from_yaml(yaml, base_dir=base_dir, name=name)
-    for key, value in changes:
-        config.set(key, value)
-    return SelectionProblem(config, catalogue_folder)
 
 
 def select(config, catalogue_folder, *, search=None):
