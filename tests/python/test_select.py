@@ -247,3 +247,17 @@ def test_a_bad_selection_section_raises_the_cli_message(tmp_path, selection, key
     assert str(e.value) == message
     assert e.value.key == (key or "selection")
     assert message.startswith(str(config) + ":")
+
+
+def test_nsga2_designs_are_the_cli_s(select_dir, feasible_problem):
+    out = select_dir / "cli-nsga2"
+    done = run_cli(["select", select_dir / "feasible.yaml", "--catalogue", CATALOGUE, "--out", out,
+                    "--no-figures", "--search", "nsga2"], cwd=select_dir)
+    assert done.returncode == 0, done.stderr
+    cli = json.loads((out / "selection.json").read_text(encoding="utf-8"))
+    summary = feasible_problem.select(search="nsga2").summary
+    assert summary["method"] == cli["method"] == "nsga2"
+    # The designs bit for bit. The counts (evaluated, feasible, evaluations_passed, rejected)
+    # are left out: they differ by a few between two runs of the CLI itself.
+    assert summary["designs"] == cli["designs"]
+    assert len(summary["designs"]) > 0
