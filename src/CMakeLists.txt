@@ -61,6 +61,7 @@ add_library(hdmm
   io/figures.cpp
   io/gnuplot_runner.cpp
   io/emla_csv.cpp
+  io/emla_run.cpp
   io/csv_number.cpp
   io/study_output.cpp
   io/study_figures.cpp
@@ -101,6 +102,7 @@ add_library(hdmm_select
   io/design_config.cpp
   io/selection_output.cpp
   io/selection_report.cpp
+  io/selection_run.cpp
 )
 add_library(hdmm::select ALIAS hdmm_select)
 # NSGA-II (select/nsga2_search.cpp); pagmo brings Boost and TBB.
