@@ -95,25 +95,32 @@ void bindEmla(py::module_& m) {
           "(units in them) to read-only numpy arrays: views of the results, but "
           "field_weakening (bool) and envelope (str: the limits crossed, '|'-separated, '' "
           "inside the envelope).")
-      .def_property_readonly("actuators",
-                             [](const Emla& self) {
-                               py::list names;
-                               for (const Actuator& a : self.data->inputs.model.actuators)
-                                 names.append(pyText(a.name));
-                               return names;
-                             })
+      .def_property_readonly(
+          "actuators",
+          [](const Emla& self) {
+            py::list names;
+            for (const Actuator& a : self.data->inputs.model.actuators)
+              names.append(pyText(a.name));
+            return names;
+          },
+          "The actuators' names, in the machine's order (the keys of .series).")
       .def_property_readonly(
           "payload_kg", [](const Emla& self) { return self.data->run.payload_kg; },
           "The payload, kg.")
-      .def_property_readonly("warnings", [](const Emla& self) {
-        py::list out;
-        for (const std::string& w : self.data->warnings) out.append(pyText(w));
-        return out;
-      });
+      .def_property_readonly(
+          "warnings",
+          [](const Emla& self) {
+            py::list out;
+            for (const std::string& w : self.data->warnings) out.append(pyText(w));
+            return out;
+          },
+          "The motion's warnings, one line each, as the CLI prints them after 'warning: '.");
   m.def("emla", &runEmlaBinding, py::arg("config"), py::kw_only(),
         py::arg("payload_kg") = py::none(), py::arg("regeneration_to_battery") = true,
-        "Every actuator's EMLA along the config's motion at payload_kg (default: the machine's "
-        "payload), as `hdmm emla` computes it.");
+        "Every actuator's EMLA along the config's motion at payload_kg (kg; default: the "
+        "machine's payload), as `hdmm emla` computes it; regeneration_to_battery=False sends "
+        "regenerated power to a brake resistor (the CLI's --no-regeneration). Raises "
+        "ConfigError as the CLI does.");
 }
 
 }  // namespace hdmm::python

@@ -336,13 +336,16 @@ void bindRuns(py::module_& m) {
                              "The text of summary.json, as `hdmm run` writes it.")
       .def_property_readonly("warnings", &studyWarnings,
                              "One line per warning, as the CLI prints them after 'warning: '.")
-      .def_property_readonly("actuators", &studyActuators)
+      .def_property_readonly("actuators", &studyActuators,
+                             "The actuators' names, in the machine's order (the prefixes of "
+                             "the timeseries columns).")
       .def_property_readonly("payloads_kg", &studyPayloads, "The payload grid of the sweep, kg.")
       .def_property_readonly(
           "series_payloads_kg", &studySeriesPayloads,
           "The payloads whose time series were kept (study.series_payloads_kg), kg.")
       .def("timeseries", &timeseries, py::arg("payload_kg"),
-           "The time series at a kept payload, as the CLI's timeseries_<m>kg.csv: a dict from "
+           "The time series at a kept payload (payload_kg, kg; KeyError for another), as the CLI's "
+           "timeseries_<m>kg.csv: a dict from "
            "its column names (units in them; d_..._per_kg: the exact derivative per kg) to "
            "read-only numpy arrays, views of the results except the efficiencies (NaN where "
            "undefined) and <actuator>_differentiable (bool; None without the "
@@ -369,11 +372,13 @@ void bindRuns(py::module_& m) {
                              "jacobian_condition, and stroke_m, velocity_m_s, acceleration_m_s2, "
                              "force_N (rows x actuators, in the order of .actuators): read-only "
                              "views, no copies.")
-      .def_property_readonly("actuators",
-                             [](const Kinematics& self) {
-                               return self.run ? actuatorNames(self.run->inputs.model)
-                                               : py::list(self.stored["actuators"]);
-                             })
+      .def_property_readonly(
+          "actuators",
+          [](const Kinematics& self) {
+            return self.run ? actuatorNames(self.run->inputs.model)
+                            : py::list(self.stored["actuators"]);
+          },
+          "The actuators' names, in the order of the columns of the per-actuator arrays.")
       .def_property_readonly(
           "payload_kg",
           kinematicsValue("payload_kg", [](const KinematicsRun& r) { return r.payload_kg; }),
@@ -381,21 +386,25 @@ void bindRuns(py::module_& m) {
       .def_property_readonly(
           "max_tracking_error_m",
           kinematicsValue("max_tracking_error_m",
-                          [](const KinematicsRun& r) { return r.motion.max_tracking_error_m; }))
-      .def_property_readonly("max_condition", kinematicsValue("max_condition",
-                                                              [](const KinematicsRun& r) {
-                                                                return r.motion.max_condition;
-                                                              }))
-      .def_property_readonly("warnings",
-                             [](const Kinematics& self) {
-                               return self.run ? warningList(self.run->warnings)
-                                               : py::list(self.stored["warnings"]);
-                             })
+                          [](const KinematicsRun& r) { return r.motion.max_tracking_error_m; }),
+          "The largest distance between the TCP's reference and achieved positions, m.")
+      .def_property_readonly(
+          "max_condition",
+          kinematicsValue("max_condition",
+                          [](const KinematicsRun& r) { return r.motion.max_condition; }),
+          "The largest condition number of the task Jacobian along the motion (dimensionless).")
+      .def_property_readonly(
+          "warnings",
+          [](const Kinematics& self) {
+            return self.run ? warningList(self.run->warnings) : py::list(self.stored["warnings"]);
+          },
+          "One line per warning, as the CLI prints them after 'warning: '.")
       .def(py::pickle(&kinematicsState, &kinematicsFromState));
   m.def("kinematics", &runKinematics, py::arg("config"), py::kw_only(),
         py::arg("payload_kg") = py::none(),
-        "The motion along the config's trajectory and the actuator load forces at payload_kg "
-        "(default: the machine's payload), as `hdmm kinematics` computes them.");
+        "The motion along the config's trajectory and the actuator load forces (N) at "
+        "payload_kg (kg; default: the machine's payload), as `hdmm kinematics` computes them. "
+        "Raises ConfigError as the CLI does.");
 }
 
 }  // namespace hdmm::python

@@ -252,20 +252,6 @@ py::list textList(const std::vector<std::string>& lines) {
 }  // namespace
 
 void bindSelect(py::module_& m) {
-  py::class_<Problem>(m, "SelectionProblem",
-                      "The selection problem of `hdmm select`, set up once (the study, the "
-                      "selection section, the catalogue, the motion): select() searches it, "
-                      "evaluate() evaluates given part choices on it.")
-      .def(py::init(&makeProblem), py::arg("config"), py::arg("catalogue_folder"))
-      .def("select", &runSelect, py::kw_only(), py::arg("search") = py::none())
-      .def("evaluate", &evaluate, py::arg("candidates"))
-      .def_property_readonly("actuators",
-                             [](const Problem& self) { return actuatorNameList(*self.setup); })
-      .def_property_readonly("payload_kg",
-                             [](const Problem& self) { return self.setup->problem.payload_kg; })
-      .def_property_readonly("warnings",
-                             [](const Problem& self) { return textList(self.setup->warnings); });
-
   py::class_<Selection>(m, "Selection",
                         "The results of hdmm.select: .summary (selection.json of `hdmm select` "
                         "as a dict), .designs, .front, .closest.")
@@ -298,15 +284,45 @@ void bindSelect(py::module_& m) {
           },
           "When no design is feasible: the candidate of the lowest binding utilisation (a dict "
           "as .designs', rank None); else None.")
-      .def_property_readonly("exact",
-                             [](const Selection& self) { return self.result->run.report.exact; })
+      .def_property_readonly(
+          "exact", [](const Selection& self) { return self.result->run.report.exact; },
+          "The front and .closest are exact for the whole catalogue (an exhaustive search); "
+          "False for NSGA-II or when .search_notes says why not.")
       .def_property_readonly(
           "search_notes",
-          [](const Selection& self) { return textList(self.result->run.report.search_notes); })
+          [](const Selection& self) { return textList(self.result->run.report.search_notes); },
+          "Why the search is not exact, one line each.")
       .def_property_readonly(
           "feasible",
           [](const Selection& self) { return !self.result->run.report.designs.empty(); },
           "At least one design passes every check.");
+
+  // After Selection, so that the signature of select() names its type.
+  py::class_<Problem>(m, "SelectionProblem",
+                      "The selection problem of `hdmm select`, set up once (the study, the "
+                      "selection section, the catalogue, the motion): select() searches it, "
+                      "evaluate() evaluates given part choices on it.")
+      .def(py::init(&makeProblem), py::arg("config"), py::arg("catalogue_folder"),
+           "Sets up the problem of a Config (with a selection section) and a catalogue folder "
+           "(motors.yaml, gearheads.yaml, screws.yaml). Raises ConfigError as `hdmm select` "
+           "does.")
+      .def("select", &runSelect, py::kw_only(), py::arg("search") = py::none(),
+           "Searches the catalogue as `hdmm select` does; search: \"exhaustive\", \"nsga2\" or "
+           "None (the config's selection.search).")
+      .def("evaluate", &evaluate, py::arg("candidates"),
+           "Evaluates candidates (dicts from every actuator's name to its (motor, gearhead, "
+           "screw) ids or a dict of them): a list of dicts, units in the keys (energy_J per "
+           "cycle, J; peak_dc_power_W, W; shift_energy_J, J; mass_kg, kg; price_EUR, EUR; "
+           "*_utilisation_percent, %).")
+      .def_property_readonly(
+          "actuators", [](const Problem& self) { return actuatorNameList(*self.setup); },
+          "The actuators' names, in the machine's order.")
+      .def_property_readonly(
+          "payload_kg", [](const Problem& self) { return self.setup->problem.payload_kg; },
+          "The payload the checks are made at, kg.")
+      .def_property_readonly(
+          "warnings", [](const Problem& self) { return textList(self.setup->warnings); },
+          "The motion's warnings, one line each, as the CLI prints them after 'warning: '.");
 }
 
 }  // namespace hdmm::python
