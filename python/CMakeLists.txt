@@ -20,7 +20,8 @@ target_link_libraries(hdmm_python PRIVATE hdmm::hdmm hdmm::select)
 set_target_properties(hdmm hdmm_select PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 # The pure-Python files, copied beside the module whenever they change.
-set(hdmm_python_files hdmm/__init__.py hdmm/distributed.py)
+# _core.pyi and py.typed (PEP 561): the types of the package, for checkers and IDEs.
+set(hdmm_python_files hdmm/__init__.py hdmm/distributed.py hdmm/_core.pyi hdmm/py.typed)
 set(hdmm_python_copies)
 foreach(f IN LISTS hdmm_python_files)
   add_custom_command(OUTPUT "${CMAKE_CURRENT_BINARY_DIR}/${f}"

@@ -18,9 +18,17 @@ Bad input raises hdmm.ConfigError with the CLI's one-line message.
 
 import os as _os
 import warnings as _warnings
+from typing import Any, Iterable, Literal, Optional, Union, overload
 
 from hdmm import _core
 from hdmm._core import Config, ConfigError, Emla, Kinematics, Selection, Study
+
+# A Config, or the path of a config file.
+_ConfigLike = Union[Config, str, bytes, _os.PathLike[str], _os.PathLike[bytes]]
+_Path = Union[str, bytes, _os.PathLike[str], _os.PathLike[bytes]]
+# One actuator's catalogue ids: (motor, gearhead, screw), or a dict of exactly those keys.
+_Parts = Union[tuple[str, str, str], list[str], dict[str, str]]
+_Search = Optional[Literal["exhaustive", "nsga2"]]
 
 __version__ = _core.__version__
 git_commit = _core.git_commit
@@ -44,22 +52,22 @@ class ConfigView:
 
     __slots__ = ("_config", "_path")
 
-    def __init__(self, config, path):
+    def __init__(self, config: Config, path: str) -> None:
         object.__setattr__(self, "_config", config)
         object.__setattr__(self, "_path", path)
 
-    def _key(self, key):
+    def _key(self, key: Union[str, int]) -> str:
         if isinstance(key, int) and not isinstance(key, bool):
             if key < 0:
                 raise IndexError(f"{self._path}[{key}]: a sequence index is >= 0")
             return f"{self._path}[{key}]"
         return f"{self._path}.{key}" if self._path else str(key)
 
-    def _read(self, path):
+    def _read(self, path: str) -> Any:
         value = self._config.get(path)
         return ConfigView(self._config, path) if isinstance(value, (dict, list)) else value
 
-    def __getattr__(self, key):
+    def __getattr__(self, key: str) -> Any:
         if key.startswith("__"):
             raise AttributeError(key)
         try:
@@ -67,31 +75,31 @@ class ConfigView:
         except KeyError:
             raise AttributeError(f"{self._key(key)}: not in the config") from None
 
-    def __setattr__(self, key, value):
+    def __setattr__(self, key: str, value: Any) -> None:
         self._config.set(self._key(key), value)
 
-    def __getitem__(self, key):
+    def __getitem__(self, key: Union[str, int]) -> Any:
         return self._read(self._key(key))
 
-    def __setitem__(self, key, value):
+    def __setitem__(self, key: Union[str, int], value: Any) -> None:
         self._config.set(self._key(key), value)
 
-    def __len__(self):
+    def __len__(self) -> int:
         return len(self._config.get(self._path))
 
-    def __dir__(self):
+    def __dir__(self) -> list[str]:
         value = self._config.get(self._path)
         return list(value) if isinstance(value, dict) else []
 
-    def to_python(self):
+    def to_python(self) -> Union[dict[str, Any], list[Any]]:
         """The mapping or sequence as a dict or a list."""
         return self._config.get(self._path)
 
-    def __repr__(self):
+    def __repr__(self) -> str:
         return f"hdmm.ConfigView({self._path!r}: {self._config.get(self._path)!r})"
 
 
-def _config_getattr(self, key):
+def _config_getattr(self: Config, key: str) -> Any:
     """cfg.<section>: a ConfigView of a top-level section (or its value)."""
     if key.startswith("_"):
         raise AttributeError(key)
@@ -101,7 +109,7 @@ def _config_getattr(self, key):
 Config.__getattr__ = _config_getattr
 
 
-def _config(config, emla=True):
+def _config(config: _ConfigLike, emla: bool = True) -> Config:
     """A Config, or a path to a config file."""
     if isinstance(config, Config):
         return config
@@ -110,12 +118,12 @@ def _config(config, emla=True):
     raise TypeError(f"expected an hdmm.Config or a path to a config file, got {type(config)!r}")
 
 
-def _warn(lines):
+def _warn(lines: Iterable[str]) -> None:
     for line in lines:
         _warnings.warn(line, HdmmWarning, stacklevel=3)
 
 
-def study(config, threads=None):
+def study(config: _ConfigLike, threads: Optional[int] = None) -> Study:
     """Runs the study of `hdmm run` on a Config (or a config file): the motion, the payload
     sweep with the exact payload derivatives, the actuator and the battery sizing. No files are
     written. threads: for the sweep (default: one per core); the results do not depend on it.
@@ -130,19 +138,21 @@ def study(config, threads=None):
     return result
 
 
-def kinematics(config, payload_kg=None):
+def kinematics(config: _ConfigLike, payload_kg: Optional[float] = None) -> Kinematics:
     """The motion along the config's trajectory and the actuator load forces at payload_kg
     (default: the machine's payload, kg), as `hdmm kinematics` computes them. Returns an
-    hdmm.Kinematics: .arrays holds t_s, the TCP reference and achieved position, velocity and
-    acceleration (m, m/s, m/s^2; rows x 3), and per actuator stroke_m, velocity_m_s,
-    acceleration_m_s2 and force_N (rows x actuators, in the order of .actuators).
+    hdmm.Kinematics: .arrays holds t_s (s), the TCP reference and achieved position, velocity
+    and acceleration (m, m/s, m/s^2; rows x 3), jacobian_condition (dimensionless), and per
+    actuator stroke_m (m), velocity_m_s (m/s), acceleration_m_s2 (m/s^2) and force_N (N; rows
+    x actuators, in the order of .actuators).
     """
     result = _core.kinematics(_config(config, emla=False), payload_kg=payload_kg)
     _warn(result.warnings)
     return result
 
 
-def emla(config, payload_kg=None, regeneration_to_battery=True):
+def emla(config: _ConfigLike, payload_kg: Optional[float] = None,
+         regeneration_to_battery: bool = True) -> Emla:
     """Every actuator's EMLA along the config's motion at payload_kg (default: the machine's
     payload, kg), as `hdmm emla` computes it; regeneration_to_battery=False sends regenerated
     power to a brake resistor (the CLI's --no-regeneration). Returns an hdmm.Emla: .series maps
@@ -167,7 +177,7 @@ class SelectionProblem:
     Raises ConfigError with the CLI's one-line message for a bad config or catalogue.
     """
 
-    def __init__(self, config, catalogue_folder):
+    def __init__(self, config: _ConfigLike, catalogue_folder: _Path) -> None:
         config = _config(config).copy()
         self._config = config
         self._catalogue = _os.fspath(catalogue_folder)
@@ -175,44 +185,52 @@ class SelectionProblem:
         _warn(self._core.warnings)
 
     @property
-    def actuators(self):
+    def actuators(self) -> list[str]:
         """The actuators' names, in the machine's order."""
         return self._core.actuators
 
     @property
-    def payload_kg(self):
+    def payload_kg(self) -> float:
         """The payload the checks are made at, kg."""
         return self._core.payload_kg
 
-    def select(self, search=None):
+    def select(self, search: _Search = None) -> Selection:
         """Searches the catalogue as `hdmm select` does; search: "exhaustive", "nsga2" or None
         (the config's). Returns an hdmm.Selection. Ctrl-C stops the search."""
         return self._core.select(search=search)
 
-    def evaluate(self, candidates):
+    @overload
+    def evaluate(self, candidates: dict[str, _Parts]) -> dict[str, Any]: ...
+
+    @overload
+    def evaluate(self, candidates: Iterable[dict[str, _Parts]]) -> list[dict[str, Any]]: ...
+
+    def evaluate(self, candidates: Union[dict[str, _Parts], Iterable[dict[str, _Parts]]]
+                 ) -> Union[dict[str, Any], list[dict[str, Any]]]:
         """Evaluates part choices: a candidate is a dict from every actuator's name to its
         parts' catalogue ids, (motor, gearhead, screw) or {"motor": ..., "gearhead": ...,
         "screw": ...} (a design's "parts"). Given one candidate, returns one dict; given a
         sequence, a list. Each dict: feasible, energy_J (per cycle at the battery, J),
-        peak_dc_power_W, shift_energy_J (J; 0 unless shift_energy_J is an objective), mass_kg,
-        price_EUR, binding (the check of the highest utilisation, "lift: thermal"),
-        binding_utilisation_percent, parts, and per actuator (actuators) its energy_J per
-        cycle, mass_kg, price_EUR, pass and checks_utilisation_percent (by check key, %). An
+        peak_dc_power_W (W), shift_energy_J (J; 0 unless shift_energy_J is an objective),
+        mass_kg (kg), price_EUR (EUR), binding (the check of the highest utilisation, "lift:
+        thermal"), binding_utilisation_percent (%), parts, and per actuator (actuators) its
+        energy_J per cycle (J), mass_kg (kg), price_EUR (EUR), pass and
+        checks_utilisation_percent (by check key, %). An
         unknown actuator or part id raises ValueError naming the actuator, the field and the
         id."""
         if isinstance(candidates, dict):
             return self._core.evaluate([candidates])[0]
         return self._core.evaluate(candidates)
 
-    def __reduce__(self):
+    def __reduce__(self) -> tuple[type, tuple[Config, str]]:
         # The Config pickles as its text and changes; the problem is set up again from them.
         return (SelectionProblem, (self._config, _os.path.abspath(self._catalogue)))
 
-    def __repr__(self):
+    def __repr__(self) -> str:
         return f"hdmm.SelectionProblem({self._config.name!r}, {self._catalogue!r})"
 
 
-def select(config, catalogue_folder, *, search=None):
+def select(config: _ConfigLike, catalogue_folder: _Path, *, search: _Search = None) -> Selection:
     """`hdmm select` on a Config (or a config file) and a catalogue folder, no files written:
     every actuator's motor, gearhead and screw for the study's duty at its largest payload.
     search: "exhaustive", "nsga2" or None (the config's selection.search). The GIL is released
@@ -220,8 +238,9 @@ def select(config, catalogue_folder, *, search=None):
 
     Returns an hdmm.Selection: .summary is the CLI's selection.json as a dict (bit for bit, but
     search_s, the search's wall time in s), .designs the kept feasible designs best first
-    (dicts: rank, on_front, config, feasible, energy_J per cycle in J, mass_kg, price_EUR,
-    peak_dc_power_W, shift_energy_J, binding, binding_utilisation_percent in %, parts by
+    (dicts: rank, on_front, config, feasible, energy_J per cycle in J, mass_kg in kg,
+    price_EUR in EUR, peak_dc_power_W in W, shift_energy_J in J, binding,
+    binding_utilisation_percent in %, parts by
     actuator, actuators' checks), .front those on the Pareto front, .closest the least
     infeasible candidate when none is feasible (else None), .exact, .search_notes, .feasible.
     Raises ConfigError with the CLI's one-line message for a bad config or catalogue.
@@ -229,7 +248,19 @@ def select(config, catalogue_folder, *, search=None):
     return SelectionProblem(config, catalogue_folder).select(search=search)
 
 
-def evaluate_candidates(config, catalogue_folder, candidates):
+@overload
+def evaluate_candidates(config: _ConfigLike, catalogue_folder: _Path,
+                        candidates: dict[str, _Parts]) -> dict[str, Any]: ...
+
+
+@overload
+def evaluate_candidates(config: _ConfigLike, catalogue_folder: _Path,
+                        candidates: Iterable[dict[str, _Parts]]) -> list[dict[str, Any]]: ...
+
+
+def evaluate_candidates(config: _ConfigLike, catalogue_folder: _Path,
+                        candidates: Union[dict[str, _Parts], Iterable[dict[str, _Parts]]]
+                        ) -> Union[dict[str, Any], list[dict[str, Any]]]:
     """Evaluates part choices on the selection problem of `hdmm select` (set up once for all of
     them): see SelectionProblem.evaluate. For many calls on one config, make a
     SelectionProblem once and call its evaluate()."""

@@ -28,6 +28,7 @@ function of its config, so the result does not change.
 
 import hashlib
 import pickle
+from typing import Any, Callable, Hashable, Iterable, Literal, Optional, TypeVar, Union, overload
 
 import cloudpickle
 import distributed
@@ -39,7 +40,7 @@ __all__ = ["map_studies"]
 _KEEP = ("all", "summary")
 
 
-def _content_key(prefix, *parts):
+def _content_key(prefix: str, *parts: Any) -> str:
     """A task key from the content of what the task computes (pickled plain data)."""
     digest = hashlib.sha256()
     for part in parts:
@@ -47,12 +48,14 @@ def _content_key(prefix, *parts):
     return f"{prefix}-{digest.hexdigest()}"
 
 
-def _run_chunk(fn, units):
+def _run_chunk(fn: Callable[[Any], Any], units: list[Any]) -> list[Any]:
     """A task: fn of each unit of a chunk, in order."""
     return [fn(unit) for unit in units]
 
 
-def _map_units(client, fn, units, *, unit_keys, name, chunk=1, timeout=None):
+def _map_units(client: distributed.Client, fn: Callable[[Any], Any], units: Iterable[Any], *,
+               unit_keys: Iterable[Hashable], name: str, chunk: int = 1,
+               timeout: Optional[float] = None) -> list[Any]:
     """fn(unit) for every unit, on the cluster of client, as a list in the order of units.
 
     The generic split / submit / gather of map_studies (and of other maps over pure
@@ -88,16 +91,17 @@ class _StudyUnit:
     worker (they are in result.warnings), the time series dropped for keep="summary", then
     extract(result) when there is an extract."""
 
-    def __init__(self, threads, keep, extract):
+    def __init__(self, threads: int, keep: str,
+                 extract: Optional[Callable[[hdmm.Study], Any]]) -> None:
         self.threads = threads
         self.keep = keep
         self.extract = extract
 
-    def __call__(self, config):
+    def __call__(self, config: hdmm.Config) -> Any:
         result = self._kept(hdmm._core.study(config, threads=self.threads))
         return result if self.extract is None else self.extract(result)
 
-    def _kept(self, result):
+    def _kept(self, result: hdmm.Study) -> hdmm.Study:
         if self.keep == "all":
             return result
         state = result.__getstate__()
@@ -107,7 +111,8 @@ class _StudyUnit:
         return stored
 
 
-def _configs(configs_or_variations, base):
+def _configs(configs_or_variations: Iterable[Union[hdmm.Config, dict[str, Any]]],
+             base: Optional[hdmm.Config]) -> list[hdmm.Config]:
     """The configs to study, every variation applied and validated here (ConfigError before
     anything is submitted)."""
     items = list(configs_or_variations)
@@ -131,8 +136,30 @@ def _configs(configs_or_variations, base):
     return configs
 
 
-def map_studies(client, configs_or_variations, *, base=None, threads_per_study=1, keep="all",
-                extract=None, chunk=1, timeout=None):
+_Extracted = TypeVar("_Extracted")
+_Configs = Iterable[Union[hdmm.Config, dict[str, Any]]]
+
+
+@overload
+def map_studies(client: distributed.Client, configs_or_variations: _Configs, *,
+                base: Optional[hdmm.Config] = None, threads_per_study: int = 1,
+                keep: Literal["all", "summary"] = "all", extract: None = None, chunk: int = 1,
+                timeout: Optional[float] = None) -> list[hdmm.Study]: ...
+
+
+@overload
+def map_studies(client: distributed.Client, configs_or_variations: _Configs, *,
+                base: Optional[hdmm.Config] = None, threads_per_study: int = 1,
+                keep: Literal["all", "summary"] = "all",
+                extract: Callable[[hdmm.Study], _Extracted], chunk: int = 1,
+                timeout: Optional[float] = None) -> list[_Extracted]: ...
+
+
+def map_studies(client: distributed.Client, configs_or_variations: _Configs, *,
+                base: Optional[hdmm.Config] = None, threads_per_study: int = 1,
+                keep: Literal["all", "summary"] = "all",
+                extract: Optional[Callable[[hdmm.Study], Any]] = None, chunk: int = 1,
+                timeout: Optional[float] = None) -> Union[list[hdmm.Study], list[Any]]:
     """hdmm.study of every config on the cluster of a distributed.Client, as a list in the
     input order, identical bit for bit to [hdmm.study(c) for c in configs] here.
 
