@@ -12,6 +12,10 @@ import numpy
 from numpy.typing import NDArray
 
 _Path: TypeAlias = Union[str, bytes, PathLike[str], PathLike[bytes]]
+# A pickled Config change: (kind, scalar text, items, entries), lossless.
+_ChangeState: TypeAlias = tuple[int, str, list[Any], list[tuple[str, Any]]]
+# A pickled Config: (yaml, name, base_dir, trajectory, emla, changes).
+_ConfigState: TypeAlias = tuple[str, str, str, bool, bool, list[tuple[str, _ChangeState]]]
 # One actuator's catalogue ids: (motor, gearhead, screw), or a dict of exactly those keys.
 _Parts: TypeAlias = Union[tuple[str, str, str], list[str], dict[str, str]]
 
@@ -40,7 +44,7 @@ class ConfigError(ValueError):
     """What was expected, as the message says it (in the key's SI unit)."""
 
 class Config:
-    """A study config validated by the CLI's loader; SI values, each unit in its key (lead_m: m)."""
+    """A study config validated by the CLI's loader; SI values, units in the keys (lead_m: m)."""
 
     @staticmethod
     def from_file(path: _Path, *, trajectory: bool = True, emla: bool = True) -> Config:
@@ -98,9 +102,9 @@ class Config:
     @property
     def changes(self) -> list[tuple[str, Any]]:
         """The changes made by set(), in order: (key_path, value in its key's SI unit)."""
-    def __getstate__(self) -> tuple[Any, ...]:
+    def __getstate__(self) -> _ConfigState:
         """The pickled state: (yaml, name, base_dir, trajectory, emla, changes)."""
-    def __setstate__(self, state: tuple[Any, ...], /) -> None:
+    def __setstate__(self, state: _ConfigState, /) -> None:
         """Loads the text of a pickled state and replays its changes."""
     def __repr__(self) -> str:
         """hdmm.Config(name, n changes)."""
@@ -110,7 +114,7 @@ class Study:
 
     @property
     def summary(self) -> dict[str, Any]:
-        """The CLI's summary.json as a dict, bit for bit: units in the keys, None where undefined."""
+        """The CLI's summary.json as a dict, bit for bit: units in the keys, None if undefined."""
     @property
     def summary_json(self) -> str:
         """The text of summary.json, as `hdmm run` writes it (units in the keys)."""
@@ -119,7 +123,7 @@ class Study:
         """One line per warning, as the CLI prints them after 'warning: '."""
     @property
     def actuators(self) -> list[str]:
-        """The actuators' names, in the machine's order (the prefixes of the timeseries columns)."""
+        """The actuators' names, in the machine's order (the timeseries columns' prefixes)."""
     @property
     def payloads_kg(self) -> NDArray[numpy.float64]:
         """The payload grid of the sweep, kg (read-only)."""
@@ -129,7 +133,7 @@ class Study:
     def timeseries(
         self, payload_kg: float
     ) -> dict[str, Optional[NDArray[Union[numpy.float64, numpy.bool_]]]]:
-        """timeseries_<m>kg.csv at payload_kg (kg) as read-only arrays, units in the column names."""
+        """timeseries_<m>kg.csv at payload_kg (kg) as read-only arrays, units in the columns."""
     @property
     def feasible(self) -> bool:
         """Every actuator passes every limit at the largest payload of the grid."""
@@ -171,7 +175,9 @@ class Emla:
     """The results of hdmm.emla: every actuator's emla_<actuator>.csv columns (SI units)."""
 
     @property
-    def series(self) -> dict[str, dict[str, NDArray[Union[numpy.float64, numpy.bool_, numpy.str_]]]]:
+    def series(
+        self,
+    ) -> dict[str, dict[str, NDArray[Union[numpy.float64, numpy.bool_, numpy.str_]]]]:
         """Per actuator, the columns of emla_<actuator>.csv (units in the names) as arrays."""
     @property
     def actuators(self) -> list[str]:

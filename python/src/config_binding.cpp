@@ -272,11 +272,13 @@ void bindConfig(py::module_& m) {
           "A config given as a dict (as a YAML file would give it: nested dicts, lists, "
           "numbers, str); held as its JSON text (.yaml), which messages give lines of.")
       .def("get", &getValue, py::arg("key_path"),
-           "The value at key_path (a dict for a mapping, a list for a sequence); KeyError if "
-           "the config does not write it. '' gives the whole config.")
+           "The value at key_path, in the SI unit its key names (a dict for a mapping, a list "
+           "for a sequence); KeyError if the config does not write it. '' gives the whole "
+           "config.")
       .def("set", &setValue, py::arg("key_path"), py::arg("value"),
-           "Puts value at key_path (making mappings for missing keys on the way) and validates "
-           "the config at once: ConfigError, naming the key, leaves it unchanged.")
+           "Puts value (in the SI unit its key names) at key_path (making mappings for missing "
+           "keys on the way) and validates the config at once: ConfigError, naming the key, "
+           "leaves it unchanged.")
       .def("__getitem__", &getValue)
       .def("__setitem__", &setValue)
       .def(

@@ -25,7 +25,14 @@ STUB_FILE = pathlib.Path(core.__file__).with_name("_core.pyi")  # the copy besid
 STUB = ast.parse(STUB_FILE.read_text(encoding="utf-8"), filename=str(STUB_FILE))
 # What pybind11 and Python put in every class's own __dict__, not part of its API.
 CLASS_BOOKKEEPING = {"__doc__", "__module__", "__dict__", "__weakref__"}
-NO_DEFAULT = object()
+
+
+class _NoDefault:
+    def __repr__(self):
+        return "<no default>"
+
+
+NO_DEFAULT = _NoDefault()
 
 
 def is_dunder(name):
