@@ -204,6 +204,11 @@ class SelectionProblem:
             return self._core.evaluate([candidates])[0]
         return self._core.evaluate(candidates)
 
+    def check(self, candidates):
+        """Checks part choices as evaluate() does (every actuator named once, every id in the
+        catalogue), evaluating none: raises ValueError for the first bad one."""
+        self._core.check([candidates] if isinstance(candidates, dict) else candidates)
+
     def __reduce__(self):
         # The Config pickles as its text and changes; the problem is set up again from them.
         return (SelectionProblem, (self._config, _os.path.abspath(self._catalogue)))

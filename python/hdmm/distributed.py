@@ -27,6 +27,7 @@ function of its config, so the result does not change.
 """
 
 import hashlib
+import os as _os
 import pickle
 
 import cloudpickle
@@ -34,7 +35,7 @@ import distributed
 
 import hdmm
 
-__all__ = ["map_studies"]
+__all__ = ["map_candidates", "map_studies"]
 
 _KEEP = ("all", "summary")
 
@@ -165,3 +166,68 @@ def map_studies(client, configs_or_variations, *, base=None, threads_per_study=1
     return _map_units(client, _StudyUnit(threads_per_study, keep, extract), configs,
                       unit_keys=[(options, c.__getstate__()) for c in configs],
                       name="hdmm-study", chunk=chunk, timeout=timeout)
+
+
+# The selection problems set up in this process (a worker's), by their inputs' content key: a
+# task evaluates its chunk on the problem of its worker, set up once there, not per task.
+_PROBLEMS = {}
+_PROBLEMS_KEPT = 4
+
+
+class _CandidateUnit:
+    """The task function of map_candidates: evaluates candidates on the selection problem of
+    (config, catalogue folder), set up on first use in each worker process."""
+
+    def __init__(self, key, config, catalogue):
+        self.key = key
+        self.config = config
+        self.catalogue = catalogue
+
+    def problem(self):
+        found = _PROBLEMS.get(self.key)
+        if found is None:
+            found = hdmm.SelectionProblem(self.config, self.catalogue)
+            if len(_PROBLEMS) >= _PROBLEMS_KEPT:
+                _PROBLEMS.pop(next(iter(_PROBLEMS)))  # the oldest
+            _PROBLEMS[self.key] = found
+        return found
+
+    def __call__(self, candidate):
+        return self.problem().evaluate(candidate)
+
+
+def _candidate_key(candidate):
+    """A (checked) candidate as plain sorted data, for its task key: {actuator: (motor,
+    gearhead, screw)} or {actuator: {"motor": ...}} alike."""
+    out = []
+    for name in sorted(candidate):
+        parts = candidate[name]
+        if isinstance(parts, dict):
+            parts = tuple(parts.get(k) for k in ("motor", "gearhead", "screw"))
+        out.append((name, tuple(parts)))
+    return tuple(out)
+
+
+def map_candidates(client, problem, candidates, *, chunk=256, timeout=None):
+    """problem.evaluate of every candidate on the cluster of a distributed.Client, as a list in
+    the input order, identical bit for bit to problem.evaluate(candidates) here.
+
+    problem: an hdmm.SelectionProblem (its config and catalogue folder go to the workers, which
+    set it up once each: the catalogue folder must be at the same absolute path there).
+    candidates: dicts from every actuator's name to its parts' catalogue ids, as
+    SelectionProblem.evaluate takes them. chunk: candidates per task; a candidate costs about
+    2 ms on the reference machine, so the default 256 makes tasks of about half a second
+    against a scheduler overhead of about 2 ms each (docs/scaling.md). timeout: seconds to wait
+    for all results (None: no bound). A bad candidate (an unknown actuator or part id) raises
+    ValueError, here, before anything is submitted.
+    """
+    if not isinstance(problem, hdmm.SelectionProblem):
+        raise TypeError(f"problem: got {type(problem)!r}, expected an hdmm.SelectionProblem")
+    candidates = list(candidates)
+    problem.check(candidates)  # a bad one raises here, before a task is sent
+    keys = [_candidate_key(c) for c in candidates]
+    config, catalogue = problem._config, _os.path.abspath(problem._catalogue)
+    problem_key = _content_key("hdmm-problem", config.__getstate__(), catalogue)
+    return _map_units(client, _CandidateUnit(problem_key, config, catalogue), candidates,
+                      unit_keys=[(problem_key, k) for k in keys], name="hdmm-candidates",
+                      chunk=chunk, timeout=timeout)

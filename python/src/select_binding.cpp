@@ -219,6 +219,11 @@ std::vector<selection::PartChoice> candidateChoice(const SelectionSetup& s, cons
   return choice;
 }
 
+// Every candidate's actuators and part ids, checked as evaluate checks them, nothing evaluated.
+void checkCandidates(const Problem& self, const py::iterable& candidates) {
+  for (const py::handle& c : candidates) candidateChoice(*self.setup, c);
+}
+
 py::list evaluate(const Problem& self, const py::iterable& candidates) {
   const SelectionSetup& s = *self.setup;
   std::vector<std::vector<selection::PartChoice>> choices;
@@ -259,6 +264,8 @@ void bindSelect(py::module_& m) {
       .def(py::init(&makeProblem), py::arg("config"), py::arg("catalogue_folder"))
       .def("select", &runSelect, py::kw_only(), py::arg("search") = py::none())
       .def("evaluate", &evaluate, py::arg("candidates"))
+      .def("check", &checkCandidates, py::arg("candidates"),
+           "Raises ValueError for the first candidate evaluate would refuse; evaluates none.")
       .def_property_readonly("actuators",
                              [](const Problem& self) { return actuatorNameList(*self.setup); })
       .def_property_readonly("payload_kg",

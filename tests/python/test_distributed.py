@@ -3,12 +3,15 @@ results are those of hdmm.study here, bit for bit (the independent route), also 
 is killed in the middle of a study; errors come back as hdmm.ConfigError."""
 
 import os
+import pickle
+import random
 import signal
 import threading
 import time
 
 import numpy as np
 import pytest
+import yaml
 
 distributed = pytest.importorskip("distributed")
 
@@ -16,6 +19,7 @@ import hdmm  # noqa: E402
 import hdmm.distributed  # noqa: E402
 from conftest import REFERENCE  # noqa: E402
 from test_pickle import same_study  # noqa: E402
+from test_select import CATALOGUE, short_selection_text  # noqa: E402
 
 LEAD = "emla.actuators.lift.screw.lead_m"
 WAIT_S = 60  # a bound on every wait on the cluster, so that a hung cluster fails the test
@@ -104,6 +108,61 @@ def test_extract_returns_its_values_of_the_local_studies(client):
     assert [f["cycle_energy_J"] for f in firsts] != got
     with pytest.raises(TypeError, match="extract: got"):
         hdmm.distributed.map_studies(client, variations, base=base, extract=3)
+
+
+def small_catalogue_ids():
+    """The catalogue ids of the small test catalogue, per part kind."""
+    return {kind: [e["id"] for e in yaml.safe_load(
+        (CATALOGUE / f"{kind}s.yaml").read_text(encoding="utf-8"))[f"{kind}s"]]
+        for kind in ("motor", "gearhead", "screw")}
+
+
+@pytest.fixture(scope="module")
+def problem():
+    text = short_selection_text("  required_life_h: 1000\n  stroke: duty\n")
+    return hdmm.SelectionProblem(hdmm.Config.from_yaml(text, name="short-selection.yaml"),
+                                 CATALOGUE)
+
+
+def random_candidates(problem, count, seed):
+    ids = small_catalogue_ids()
+    rng = random.Random(seed)
+    return [{a: tuple(rng.choice(ids[k]) for k in ("motor", "gearhead", "screw"))
+             for a in problem.actuators} for _ in range(count)]
+
+
+def test_candidates_equal_the_local_evaluation(client, problem):
+    # The search's front (feasible) among random ones (mostly not), 45 in tasks of 16: two
+    # full chunks and a part-filled one.
+    front = [d["parts"] for d in problem.select().front]
+    candidates = random_candidates(problem, 45 - len(front), seed=20261218)
+    candidates[7:7] = front
+    got = hdmm.distributed.map_candidates(client, problem, candidates, chunk=16, timeout=WAIT_S)
+    local = problem.evaluate(candidates)
+    assert len(got) == len(candidates)
+    # Bit for bit: pickle writes every float as its 8 bytes.
+    assert [pickle.dumps(g) for g in got] == [pickle.dumps(x) for x in local]
+    # In the input order, and not all alike: both feasible and infeasible ones.
+    assert {g["feasible"] for g in got} == {True, False}
+    assert [g["parts"] for g in got] == [x["parts"] for x in local]
+    # The random ones as dicts of parts (as a design gives them): the same results.
+    as_dicts = [g["parts"] for g in got[:5]]
+    assert all(isinstance(p, tuple) for p in candidates[0].values())
+    again = hdmm.distributed.map_candidates(client, problem, as_dicts, chunk=2, timeout=WAIT_S)
+    assert [pickle.dumps(g) for g in again] == [pickle.dumps(x) for x in local[:5]]
+
+
+def test_a_bad_candidate_raises_before_anything_is_submitted(problem):
+    class NoCluster:
+        def map(self, *args, **kwargs):
+            raise AssertionError("submitted")
+
+    candidates = random_candidates(problem, 3, seed=1)
+    candidates[2]["tilt"] = ("no-such-motor",) + candidates[2]["tilt"][1:]
+    with pytest.raises(ValueError, match='tilt.motor: got "no-such-motor"'):
+        hdmm.distributed.map_candidates(NoCluster(), problem, candidates)
+    with pytest.raises(TypeError, match="problem: got"):
+        hdmm.distributed.map_candidates(NoCluster(), "short-selection.yaml", candidates)
 
 
 def test_bad_variation_raises_before_anything_is_submitted():
