@@ -1,6 +1,6 @@
 """The measured costs behind docs/scaling.md: what one unit of work costs here, what Dask adds
-per task and per byte of result, and the throughput of hdmm.distributed.map_studies on a
-LocalCluster of 2 worker processes against the same studies run one after the other here.
+per task and per byte of result, and the throughput of hdmm.distributed.map_studies and
+map_candidates on a LocalCluster of 2 worker processes against the same work done here.
 
 Run: /usr/bin/python3 bench/dask_bench.py [--studies N] (scripts/build.sh first).
 """
@@ -8,12 +8,14 @@ Run: /usr/bin/python3 bench/dask_bench.py [--studies N] (scripts/build.sh first)
 import argparse
 import pathlib
 import pickle
+import random
 import statistics
 import time
 import warnings
 
 import distributed
 import numpy as np
+import yaml
 
 import hdmm
 import hdmm.distributed
@@ -95,18 +97,50 @@ def throughput(client, cfg, studies):
               f"summaries identical: {same}")
 
 
+def candidates_throughput(client, cfg, count):
+    catalogue = REPO / "catalogues" / "sample"
+    ids = {kind: [e["id"] for e in yaml.safe_load(
+        (catalogue / f"{kind}s.yaml").read_text(encoding="utf-8"))[f"{kind}s"]]
+        for kind in ("motor", "gearhead", "screw")}
+    start = time.perf_counter()
+    problem = hdmm.SelectionProblem(cfg, catalogue)
+    setup = time.perf_counter() - start
+    rng = random.Random(20261218)
+    candidates = [{a: tuple(rng.choice(ids[k]) for k in ("motor", "gearhead", "screw"))
+                   for a in problem.actuators} for _ in range(count)]
+    start = time.perf_counter()
+    local = problem.evaluate(candidates)
+    serial = time.perf_counter() - start
+    print(f"unit: reference selection problem set up in {setup * 1e3:.0f} ms; a candidate "
+          f"evaluated {serial / count * 1e3:.2f} ms (SelectionProblem.evaluate, {count} random "
+          f"ones); its evaluation pickled {len(pickle.dumps(local[0])) / 1e3:.1f} kB")
+    for chunk in (64, 256):
+        start = time.perf_counter()
+        remote = hdmm.distributed.map_candidates(client, problem, candidates, chunk=chunk,
+                                                 timeout=900)
+        wall = time.perf_counter() - start
+        same = [pickle.dumps(r) for r in remote] == [pickle.dumps(x) for x in local]
+        print(f"map_candidates: {count} candidates, chunk {chunk}, 2 workers: {wall:.2f} s "
+              f"against {serial:.2f} s here ({serial / wall:.2f}x, the workers' set-up "
+              f"included); identical: {same}")
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--studies", type=int, default=16)
+    parser.add_argument("--candidates", type=int, default=2000)
     args = parser.parse_args()
     if not 1 <= args.studies <= 10000:
         parser.error(f"--studies: got {args.studies}, expected 1 to 10000")
+    if not 1 <= args.candidates <= 10**6:
+        parser.error(f"--candidates: got {args.candidates}, expected 1 to 1000000")
     cfg = per_unit()
     with distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True,
                                   host="127.0.0.1", dashboard_address=None) as cluster, \
             distributed.Client(cluster, timeout=60) as client:
         dask_costs(client)
         throughput(client, cfg, args.studies)
+        candidates_throughput(client, cfg, args.candidates)
 
 
 if __name__ == "__main__":

@@ -178,10 +178,11 @@ class _CandidateUnit:
     """The task function of map_candidates: evaluates candidates on the selection problem of
     (config, catalogue folder), set up on first use in each worker process."""
 
-    def __init__(self, key, config, catalogue):
+    def __init__(self, key, config, catalogue, extract):
         self.key = key
         self.config = config
         self.catalogue = catalogue
+        self.extract = extract
 
     def problem(self):
         found = _PROBLEMS.get(self.key)
@@ -193,7 +194,8 @@ class _CandidateUnit:
         return found
 
     def __call__(self, candidate):
-        return self.problem().evaluate(candidate)
+        evaluation = self.problem().evaluate(candidate)
+        return evaluation if self.extract is None else self.extract(evaluation)
 
 
 def _candidate_key(candidate):
@@ -208,26 +210,31 @@ def _candidate_key(candidate):
     return tuple(out)
 
 
-def map_candidates(client, problem, candidates, *, chunk=256, timeout=None):
+def map_candidates(client, problem, candidates, *, extract=None, chunk=256, timeout=None):
     """problem.evaluate of every candidate on the cluster of a distributed.Client, as a list in
     the input order, identical bit for bit to problem.evaluate(candidates) here.
 
     problem: an hdmm.SelectionProblem (its config and catalogue folder go to the workers, which
     set it up once each: the catalogue folder must be at the same absolute path there).
     candidates: dicts from every actuator's name to its parts' catalogue ids, as
-    SelectionProblem.evaluate takes them. chunk: candidates per task; a candidate costs about
-    2 ms on the reference machine, so the default 256 makes tasks of about half a second
-    against a scheduler overhead of about 2 ms each (docs/scaling.md). timeout: seconds to wait
-    for all results (None: no bound). A bad candidate (an unknown actuator or part id) raises
+    SelectionProblem.evaluate takes them. extract: a function of an evaluation (the dict of
+    SelectionProblem.evaluate), run on the workers, whose value is returned instead (for
+    example None for an infeasible candidate), picklable by cloudpickle. chunk: candidates per
+    task; a candidate costs about 2 ms on the reference machine, so the default 256 makes
+    tasks of about half a second against a scheduler overhead of about 2 ms each
+    (docs/scaling.md). timeout: seconds to wait for all results (None: no bound). A bad candidate (an unknown actuator or part id) raises
     ValueError, here, before anything is submitted.
     """
     if not isinstance(problem, hdmm.SelectionProblem):
         raise TypeError(f"problem: got {type(problem)!r}, expected an hdmm.SelectionProblem")
     candidates = list(candidates)
+    if extract is not None and not callable(extract):
+        raise TypeError(f"extract: got {type(extract)!r}, expected a function of an evaluation")
     problem.check(candidates)  # a bad one raises here, before a task is sent
     keys = [_candidate_key(c) for c in candidates]
     config, catalogue = problem._config, _os.path.abspath(problem._catalogue)
     problem_key = _content_key("hdmm-problem", config.__getstate__(), catalogue)
-    return _map_units(client, _CandidateUnit(problem_key, config, catalogue), candidates,
-                      unit_keys=[(problem_key, k) for k in keys], name="hdmm-candidates",
-                      chunk=chunk, timeout=timeout)
+    options = None if extract is None else cloudpickle.dumps(extract)
+    return _map_units(client, _CandidateUnit(problem_key, config, catalogue, extract),
+                      candidates, unit_keys=[(problem_key, options, k) for k in keys],
+                      name="hdmm-candidates", chunk=chunk, timeout=timeout)

@@ -145,6 +145,11 @@ def test_candidates_equal_the_local_evaluation(client, problem):
     # In the input order, and not all alike: both feasible and infeasible ones.
     assert {g["feasible"] for g in got} == {True, False}
     assert [g["parts"] for g in got] == [x["parts"] for x in local]
+    # Only what extract gives back: the energy of the feasible ones.
+    energy = hdmm.distributed.map_candidates(
+        client, problem, candidates, chunk=16, timeout=WAIT_S,
+        extract=lambda e: e["energy_J"] if e["feasible"] else None)
+    assert energy == [x["energy_J"] if x["feasible"] else None for x in local]
     # The random ones as dicts of parts (as a design gives them): the same results.
     as_dicts = [g["parts"] for g in got[:5]]
     assert all(isinstance(p, tuple) for p in candidates[0].values())
