@@ -114,15 +114,20 @@ def candidates_throughput(client, cfg, count):
     print(f"unit: reference selection problem set up in {setup * 1e3:.0f} ms; a candidate "
           f"evaluated {serial / count * 1e3:.2f} ms (SelectionProblem.evaluate, {count} random "
           f"ones); its evaluation pickled {len(pickle.dumps(local[0])) / 1e3:.1f} kB")
+    # The workers set the problem up on their first task (and keep it): timed apart.
+    start = time.perf_counter()
+    hdmm.distributed.map_candidates(client, problem, candidates[:2], chunk=1, timeout=900)
+    print(f"map_candidates: the first call, 2 candidates on 2 workers (each sets the problem "
+          f"up): {time.perf_counter() - start:.2f} s")
     for chunk in (64, 256):
         start = time.perf_counter()
         remote = hdmm.distributed.map_candidates(client, problem, candidates, chunk=chunk,
                                                  timeout=900)
         wall = time.perf_counter() - start
         same = [pickle.dumps(r) for r in remote] == [pickle.dumps(x) for x in local]
-        print(f"map_candidates: {count} candidates, chunk {chunk}, 2 workers: {wall:.2f} s "
-              f"against {serial:.2f} s here ({serial / wall:.2f}x, the workers' set-up "
-              f"included); identical: {same}")
+        print(f"map_candidates: {count} candidates, chunk {chunk}, 2 workers (set up): "
+              f"{wall:.2f} s against {serial:.2f} s here ({serial / wall:.2f}x); identical: "
+              f"{same}")
 
 
 def main():
