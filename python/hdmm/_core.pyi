@@ -226,6 +226,8 @@ class SelectionProblem:
         """Searches the catalogue as `hdmm select` does (None: the config's selection.search)."""
     def evaluate(self, candidates: Iterable[dict[str, _Parts]]) -> list[dict[str, Any]]:
         """Evaluates part choices: dicts with energy_J (J/cycle), mass_kg (kg), price_EUR, ..."""
+    def check(self, candidates: Iterable[dict[str, _Parts]]) -> None:
+        """Raises ValueError for the first candidate evaluate would refuse; evaluates none."""
     @property
     def actuators(self) -> list[str]:
         """The actuators' names, in the machine's order."""

@@ -27,6 +27,7 @@ function of its config, so the result does not change.
 """
 
 import hashlib
+import os as _os
 import pickle
 from typing import Any, Callable, Hashable, Iterable, Literal, Optional, TypeVar, Union, overload
 
@@ -35,7 +36,7 @@ import distributed
 
 import hdmm
 
-__all__ = ["map_studies"]
+__all__ = ["map_candidates", "map_studies"]
 
 _KEEP = ("all", "summary")
 
@@ -138,6 +139,9 @@ def _configs(configs_or_variations: Iterable[Union[hdmm.Config, dict[str, Any]]]
 
 _Extracted = TypeVar("_Extracted")
 _Configs = Iterable[Union[hdmm.Config, dict[str, Any]]]
+# A selection candidate: every actuator's catalogue ids, (motor, gearhead, screw) or a dict of
+# exactly those keys.
+_Candidate = dict[str, Union[tuple[str, str, str], list[str], dict[str, str]]]
 
 
 @overload
@@ -192,3 +196,92 @@ def map_studies(client: distributed.Client, configs_or_variations: _Configs, *,
     return _map_units(client, _StudyUnit(threads_per_study, keep, extract), configs,
                       unit_keys=[(options, c.__getstate__()) for c in configs],
                       name="hdmm-study", chunk=chunk, timeout=timeout)
+
+
+# The selection problems set up in this process (a worker's), by their inputs' content key: a
+# task evaluates its chunk on the problem of its worker, set up once there, not per task.
+_PROBLEMS: dict[str, hdmm.SelectionProblem] = {}
+_PROBLEMS_KEPT = 4
+
+
+class _CandidateUnit:
+    """The task function of map_candidates: evaluates candidates on the selection problem of
+    (config, catalogue folder), set up on first use in each worker process."""
+
+    def __init__(self, key: str, config: hdmm.Config, catalogue: str,
+                 extract: Optional[Callable[[dict[str, Any]], Any]]) -> None:
+        self.key = key
+        self.config = config
+        self.catalogue = catalogue
+        self.extract = extract
+
+    def problem(self) -> hdmm.SelectionProblem:
+        found = _PROBLEMS.get(self.key)
+        if found is None:
+            found = hdmm.SelectionProblem(self.config, self.catalogue)
+            if len(_PROBLEMS) >= _PROBLEMS_KEPT:
+                _PROBLEMS.pop(next(iter(_PROBLEMS)))  # the oldest
+            _PROBLEMS[self.key] = found
+        return found
+
+    def __call__(self, candidate: _Candidate) -> Any:
+        evaluation = self.problem().evaluate(candidate)
+        return evaluation if self.extract is None else self.extract(evaluation)
+
+
+def _candidate_key(candidate: _Candidate) -> tuple[tuple[str, tuple[Optional[str], ...]], ...]:
+    """A (checked) candidate as plain sorted data, for its task key: {actuator: (motor,
+    gearhead, screw)} or {actuator: {"motor": ...}} alike."""
+    out = []
+    for name in sorted(candidate):
+        parts = candidate[name]
+        if isinstance(parts, dict):
+            parts = tuple(parts.get(k) for k in ("motor", "gearhead", "screw"))
+        out.append((name, tuple(parts)))
+    return tuple(out)
+
+
+@overload
+def map_candidates(client: distributed.Client, problem: hdmm.SelectionProblem,
+                   candidates: Iterable[_Candidate], *, extract: None = None, chunk: int = 256,
+                   timeout: Optional[float] = None) -> list[dict[str, Any]]: ...
+
+
+@overload
+def map_candidates(client: distributed.Client, problem: hdmm.SelectionProblem,
+                   candidates: Iterable[_Candidate], *,
+                   extract: Callable[[dict[str, Any]], _Extracted], chunk: int = 256,
+                   timeout: Optional[float] = None) -> list[_Extracted]: ...
+
+
+def map_candidates(client: distributed.Client, problem: hdmm.SelectionProblem,
+                   candidates: Iterable[_Candidate], *,
+                   extract: Optional[Callable[[dict[str, Any]], Any]] = None, chunk: int = 256,
+                   timeout: Optional[float] = None) -> Union[list[dict[str, Any]], list[Any]]:
+    """problem.evaluate of every candidate on the cluster of a distributed.Client, as a list in
+    the input order, identical bit for bit to problem.evaluate(candidates) here.
+
+    problem: an hdmm.SelectionProblem (its config and catalogue folder go to the workers, which
+    set it up once each: the catalogue folder must be at the same absolute path there).
+    candidates: dicts from every actuator's name to its parts' catalogue ids, as
+    SelectionProblem.evaluate takes them. extract: a function of an evaluation (the dict of
+    SelectionProblem.evaluate), run on the workers, whose value is returned instead (for
+    example None for an infeasible candidate), picklable by cloudpickle. chunk: candidates per
+    task; a candidate costs about 2 ms on the reference machine, so the default 256 makes
+    tasks of about half a second against a scheduler overhead of about 2 ms each
+    (docs/scaling.md). timeout: seconds to wait for all results (None: no bound). A bad candidate (an unknown actuator or part id) raises
+    ValueError, here, before anything is submitted.
+    """
+    if not isinstance(problem, hdmm.SelectionProblem):
+        raise TypeError(f"problem: got {type(problem)!r}, expected an hdmm.SelectionProblem")
+    candidates = list(candidates)
+    if extract is not None and not callable(extract):
+        raise TypeError(f"extract: got {type(extract)!r}, expected a function of an evaluation")
+    problem.check(candidates)  # a bad one raises here, before a task is sent
+    keys = [_candidate_key(c) for c in candidates]
+    config, catalogue = problem._config, _os.path.abspath(problem._catalogue)
+    problem_key = _content_key("hdmm-problem", config.__getstate__(), catalogue)
+    options = None if extract is None else cloudpickle.dumps(extract)
+    return _map_units(client, _CandidateUnit(problem_key, config, catalogue, extract),
+                      candidates, unit_keys=[(problem_key, options, k) for k in keys],
+                      name="hdmm-candidates", chunk=chunk, timeout=timeout)

@@ -219,6 +219,11 @@ std::vector<selection::PartChoice> candidateChoice(const SelectionSetup& s, cons
   return choice;
 }
 
+// Every candidate's actuators and part ids, checked as evaluate checks them, nothing evaluated.
+void checkCandidates(const Problem& self, const py::iterable& candidates) {
+  for (const py::handle& c : candidates) candidateChoice(*self.setup, c);
+}
+
 py::list evaluate(const Problem& self, const py::iterable& candidates) {
   const SelectionSetup& s = *self.setup;
   std::vector<std::vector<selection::PartChoice>> choices;
@@ -314,6 +319,8 @@ void bindSelect(py::module_& m) {
            "screw) ids or a dict of them): a list of dicts, units in the keys (energy_J per "
            "cycle, J; peak_dc_power_W, W; shift_energy_J, J; mass_kg, kg; price_EUR, EUR; "
            "*_utilisation_percent, %).")
+      .def("check", &checkCandidates, py::arg("candidates"),
+           "Raises ValueError for the first candidate evaluate would refuse; evaluates none.")
       .def_property_readonly(
           "actuators", [](const Problem& self) { return actuatorNameList(*self.setup); },
           "The actuators' names, in the machine's order.")

@@ -323,7 +323,8 @@ def test_the_package_functions_are_found():
             "hdmm.evaluate_candidates", "hdmm.SelectionProblem.__init__",
             "hdmm.SelectionProblem.evaluate", "hdmm.SelectionProblem.payload_kg",
             "hdmm.ConfigView.to_python", "hdmm._core.Config.__getattr__",
-            "hdmm.distributed.map_studies"} <= names
+            "hdmm.SelectionProblem.check", "hdmm.distributed.map_studies",
+            "hdmm.distributed.map_candidates"} <= names
 
 
 @pytest.mark.parametrize("name, fn", PACKAGE_FUNCTIONS, ids=[n for n, _ in PACKAGE_FUNCTIONS])
