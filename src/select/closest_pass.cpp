@@ -5,8 +5,10 @@
 #include <atomic>
 #include <cstdint>
 #include <cstring>
+#include <map>
 #include <numeric>
 #include <set>
+#include <string>
 #include <vector>
 
 #include "exhaustive_search_detail.hpp"
@@ -112,57 +114,100 @@ void Search::closestPass(GroupState& g, std::vector<std::vector<Candidate>> all)
   }
   std::stable_sort(order.begin(), order.end(),
                    [&top](std::size_t x, std::size_t y) { return top[x] > top[y]; });
-  // The outermost list's entries dealt out to the workers in turn (the lowest bounds first on
-  // every one), the others enumerated under each; the closest found so far is shared.
+  // A unit of work: one entry of the outermost list, the others enumerated under it with its
+  // own closest, from the bound of its round. The units of a round run on the workers; their
+  // results are merged in entry order after it, so what the pass evaluates and counts depends
+  // on the input only, not on the timing or the number of threads.
   const std::size_t outer = order[0];
-  std::atomic<double> best{g.closest_u};
-  std::atomic<std::uint64_t> spent{0};
-  std::atomic<bool> cut{false};
-  std::vector<GroupState> parts(workers_.size());
-  for (GroupState& p : parts) p.members = g.members;
   const Options seen = g.closest.opt;
-  parallelFor(workers_.size(), [&](Worker& w, std::uint64_t begin, std::uint64_t end) {
-    if (begin == end) return;
-    GroupState& mine = parts[static_cast<std::size_t>(&w - workers_.data())];
-    const std::size_t step = workers_.size();
+  struct Unit {
+    GroupState state;
+    std::uint64_t evaluated = 0, feasible = 0;
+    std::map<std::string, std::uint64_t> rejected;
+    bool cut = false;  // reached the pass's remaining budget
+  };
+  const auto runUnit = [&](Worker& w, std::size_t o, double bound, std::uint64_t budget,
+                           Unit& unit) {
+    unit.state.members = g.members;
+    // The worker's counts set aside: the unit's own are kept apart until it is merged.
+    std::swap(unit.evaluated, w.evaluated);
+    std::swap(unit.feasible, w.feasible);
+    std::swap(unit.rejected, w.rejected);
+    double best = bound;
+    std::uint64_t spent = 0;
     std::vector<std::size_t> idx(k, 0);
+    idx[outer] = o;
     Options opt(k);
-    for (std::size_t o = static_cast<std::size_t>(begin); o < all[outer].size(); o += step) {
-      if (all[outer][o].bound >= best || cut) return;
-      std::fill(idx.begin(), idx.end(), 0);
-      idx[outer] = o;
-      while (true) {
-        bool first = true, below = true;
-        for (std::size_t m = 0; m < k; ++m) {
-          const Candidate& c = all[m][idx[m]];
-          opt[m] = c.opt;
-          first = first && c.first;
-          below = below && c.bound < best;
-        }
-        if (below && !first && opt != seen && !loadsAtOrAbove(w, g.members, opt, best)) {
-          if (++spent > o_.closest_limit) {
-            cut = true;
-            return;
-          }
-          evaluate(w, mine, opt);
-          for (double b = best; mine.closest_u < b;)
-            if (best.compare_exchange_weak(b, mine.closest_u)) break;
-        }
-        // The next combination under this entry, the last of `order` fastest; a list whose
-        // next bound is at or above the closest is done for this prefix.
-        std::size_t j = k;
-        while (j > 1) {
-          const std::size_t m = order[j - 1];
-          if (++idx[m] < all[m].size() && all[m][idx[m]].bound < best) break;
-          idx[m] = 0;
-          --j;
-        }
-        if (j <= 1) break;
+    while (true) {
+      bool first = true, below = true;
+      for (std::size_t m = 0; m < k; ++m) {
+        const Candidate& c = all[m][idx[m]];
+        opt[m] = c.opt;
+        first = first && c.first;
+        below = below && c.bound < best;
       }
+      if (below && !first && opt != seen && !loadsAtOrAbove(w, g.members, opt, best)) {
+        if (++spent > budget) {
+          unit.cut = true;
+          break;
+        }
+        evaluate(w, unit.state, opt);
+        best = std::min(best, unit.state.closest_u);
+      }
+      // The next combination under this entry, the last of `order` fastest; a list whose next
+      // bound is at or above the closest is done for this prefix.
+      std::size_t j = k;
+      while (j > 1) {
+        const std::size_t m = order[j - 1];
+        if (++idx[m] < all[m].size() && all[m][idx[m]].bound < best) break;
+        idx[m] = 0;
+        --j;
+      }
+      if (j <= 1) break;
     }
-  });
-  for (const GroupState& p : parts) g.merge(p, o_.keep);
-  if (cut) g.closest_exact = false;
+    std::swap(unit.evaluated, w.evaluated);
+    std::swap(unit.feasible, w.feasible);
+    std::swap(unit.rejected, w.rejected);
+  };
+  // Rounds of 1, 2, 4, then 8 entries (a number fixed, not the threads', or the result would
+  // depend on them): the closest tightens most in the first entries, from the lowest bounds.
+  constexpr std::size_t kRound = 8;
+  std::uint64_t spent = 0;
+  Worker& w0 = workers_[0];
+  for (std::size_t r0 = 0, size = 1; r0 < all[outer].size();
+       r0 += size, size = std::min(2 * size, kRound)) {
+    const double bound = g.closest_u;
+    if (all[outer][r0].bound >= bound) break;  // ascending: no later entry is below it
+    const std::size_t n = std::min(size, all[outer].size() - r0);
+    const std::uint64_t budget = o_.closest_limit - spent;
+    std::vector<Unit> units(n);
+    std::atomic<std::size_t> next{0};
+    parallelFor(workers_.size(), [&](Worker& w, std::uint64_t begin, std::uint64_t end) {
+      if (begin == end) return;
+      for (std::size_t u = next++; u < n; u = next++) {
+        if (w.checks) checkCancelled(o_.check);
+        if (stop_) throw Stopped{};
+        if (all[outer][r0 + u].bound < bound) runUnit(w, r0 + u, bound, budget, units[u]);
+      }
+    });
+    bool cut = false;
+    for (Unit& u : units) {
+      spent += u.evaluated;
+      if (u.cut || spent > o_.closest_limit) {
+        cut = true;  // this unit and the later ones left out of the result
+        spent -= u.evaluated;
+        break;
+      }
+      g.merge(u.state, o_.keep);
+      w0.evaluated += u.evaluated;
+      w0.feasible += u.feasible;
+      for (const auto& [reason, count] : u.rejected) w0.rejected[reason] += count;
+    }
+    if (cut) {
+      g.closest_exact = false;
+      break;
+    }
+  }
 }
 
 }  // namespace hdmm::selection::detail

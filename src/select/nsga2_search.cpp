@@ -4,18 +4,21 @@
 #include <atomic>
 #include <cmath>
 #include <deque>
+#include <exception>
 #include <limits>
 #include <map>
 #include <mutex>
 #include <optional>
 #include <pagmo/algorithms/nsga2.hpp>
-#include <pagmo/batch_evaluators/thread_bfe.hpp>
+#include <pagmo/batch_evaluators/member_bfe.hpp>
 #include <pagmo/bfe.hpp>
 #include <pagmo/population.hpp>
 #include <pagmo/problem.hpp>
 #include <set>
 #include <sstream>
 #include <stdexcept>
+#include <thread>
+#include <utility>
 
 namespace hdmm::selection {
 
@@ -399,6 +402,93 @@ std::vector<double> Nsga2Problem::fitness(const std::vector<double>& x) const {
   return f;
 }
 
+// fitness() on each vector in turn, the cache misses evaluated on threads: which vectors miss,
+// the cache left and the order of record() are those of the calls in turn, so every count and
+// the archive are the serial run's, whatever the threads' timing.
+std::vector<double> Nsga2Problem::batch_fitness(const std::vector<double>& dvs) const {
+  State& S = state();
+  const std::size_t nx = S.lb.size(), nf = S.objectives.size();
+  if (dvs.size() % nx != 0)
+    throw std::invalid_argument("Nsga2Problem: a batch of " + std::to_string(dvs.size()) +
+                                " values, not a multiple of " + std::to_string(nx));
+  const std::size_t n = dvs.size() / nx;
+  std::vector<std::vector<double>> xs(n);
+  for (std::size_t i = 0; i < n; ++i)
+    xs[i].assign(dvs.begin() + static_cast<std::ptrdiff_t>(i * nx),
+                 dvs.begin() + static_cast<std::ptrdiff_t>((i + 1) * nx));
+  // The cache as the calls in turn would leave it, a miss's entry empty until evaluated.
+  std::map<std::vector<double>, std::vector<double>> cache;
+  std::deque<std::vector<double>> order;
+  {
+    const std::lock_guard<std::mutex> lock(S.mutex);
+    cache = S.cache;
+    order = S.order;
+  }
+  std::vector<std::size_t> misses;      // indices into xs, in turn
+  std::vector<std::size_t> from(n, n);  // a call served by miss from[i] of this batch
+  std::map<std::vector<double>, std::size_t> pending;  // a miss's vector -> its index in misses
+  std::vector<std::vector<double>> out(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto it = S.cache_size > 0 ? cache.find(xs[i]) : cache.end();
+    if (it != cache.end()) {
+      if (it->second.empty())
+        from[i] = pending.at(xs[i]);
+      else
+        out[i] = it->second;
+      continue;
+    }
+    from[i] = misses.size();
+    pending[xs[i]] = misses.size();
+    misses.push_back(i);
+    if (S.cache_size > 0) {
+      cache.emplace(xs[i], std::vector<double>{});
+      order.push_back(xs[i]);
+      if (order.size() > S.cache_size) {
+        cache.erase(order.front());
+        order.pop_front();
+      }
+    }
+  }
+  std::vector<CandidateEvaluation> evaluations(misses.size());
+  std::vector<std::vector<double>> values(misses.size());
+  std::atomic<std::size_t> next{0};
+  const std::size_t threads =
+      std::min<std::size_t>(std::max(1u, std::thread::hardware_concurrency()), misses.size());
+  std::vector<std::exception_ptr> errors(threads);
+  const auto work = [&](std::size_t t) {
+    try {
+      for (std::size_t j = next++; j < misses.size(); j = next++) {
+        evaluations[j] = S.evaluate(decode(xs[misses[j]]));
+        values[j] = penalised(evaluations[j]);
+      }
+    } catch (...) {
+      errors[t] = std::current_exception();
+      next = misses.size();
+    }
+  };
+  {
+    std::vector<std::jthread> pool;
+    for (std::size_t t = 1; t < threads; ++t) pool.emplace_back(work, t);
+    if (threads > 0) work(0);
+  }
+  for (const std::exception_ptr& e : errors)
+    if (e) std::rethrow_exception(e);
+  for (auto& [x, f] : cache)
+    if (f.empty()) f = values[pending.at(x)];
+  std::vector<double> result;
+  result.reserve(n * nf);
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::vector<double>& f = from[i] < n ? values[from[i]] : out[i];
+    result.insert(result.end(), f.begin(), f.end());
+  }
+  const std::lock_guard<std::mutex> lock(S.mutex);
+  for (std::size_t j = 0; j < misses.size(); ++j)
+    S.record(xs[misses[j]], values[j], evaluations[j]);
+  S.cache = std::move(cache);
+  S.order = std::move(order);
+  return result;
+}
+
 std::pair<std::vector<double>, std::vector<double>> Nsga2Problem::get_bounds() const {
   return {state().lb, state().ub};
 }
@@ -442,7 +532,7 @@ Nsga2Result runNsga2(const SelectionProblem& problem, const Catalogue& catalogue
   pagmo::nsga2 algo(1u, o.crossover_probability, o.crossover_eta, m, o.mutation_eta, o.seed);
   pagmo::population pop;
   if (o.threads) {
-    const pagmo::bfe bfe{pagmo::thread_bfe{}};
+    const pagmo::bfe bfe{pagmo::member_bfe{}};  // batch_fitness: its misses on threads
     algo.set_bfe(bfe);
     pop = pagmo::population(prob, bfe, o.population, o.seed);
   } else {

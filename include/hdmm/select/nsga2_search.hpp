@@ -88,7 +88,7 @@ struct Nsga2Options {
   std::size_t population = 64;  // a multiple of 4, at least 8
   unsigned generations = 100;
   unsigned seed = 1;
-  bool threads = true;  // evaluate each generation on pagmo's thread_bfe (same result)
+  bool threads = true;  // evaluate each generation's new vectors on threads (same result)
   // pagmo::nsga2's operators: crossover probability and distribution index (SBX), mutation
   // probability and distribution index (polynomial); 0 mutation: 1 / dimensions.
   double crossover_probability = 0.95, crossover_eta = 10;
@@ -116,12 +116,12 @@ struct Nsga2Result {
   std::optional<Nsga2Design> closest;
   std::size_t fitness_calls = 0;  // by pagmo
   // Candidate evaluations run: fitness calls not in the cache, the scale reference and the
-  // front's final evaluation. On threads two calls of one new vector may both evaluate it.
+  // front's final evaluation; the same serial or on threads.
   std::size_t evaluations = 0;
   std::size_t feasible_in_population = 0;
   // The fitness calls' own evaluations (cache misses), the feasible ones, and the infeasible
   // ones by their binding check ("lift: screw L10 life"): fitness_evaluations = feasible +
-  // the sum of rejected. On threads a vector evaluated twice at once counts twice.
+  // the sum of rejected. The same serial or on threads (batch_fitness).
   std::size_t fitness_evaluations = 0, feasible_evaluations = 0;
   std::map<std::string, std::size_t> rejected;
   std::size_t archive_refused = 0;  // non-dominated points not taken: the archive was full
@@ -143,6 +143,9 @@ class Nsga2Problem {
                const Nsga2Options& options);
 
   std::vector<double> fitness(const std::vector<double>& x) const;
+  // fitness() of each vector in turn, the new ones evaluated on threads: the same values,
+  // cache, archive and counts (pagmo's member_bfe calls it).
+  std::vector<double> batch_fitness(const std::vector<double>& dvs) const;
   std::pair<std::vector<double>, std::vector<double>> get_bounds() const;
   std::size_t get_nobj() const;
   std::size_t get_nix() const;
