@@ -622,6 +622,47 @@ TEST(ExhaustiveSearch, NamesTheClosestWhenNothingIsFeasible) {
   EXPECT_FALSE(exhaustiveSearch(p, tiny, cut).closest_exact);
 }
 
+// Nothing feasible at 200 kg and a 10,000 h screw life on the whole small catalogue: the closest
+// pass runs over hundreds of combinations, its entries on the workers. Its counts and closest are
+// the same on 1, 2 and 3 threads and on repeated runs (they once hung on the threads' timing),
+// with closest_limit cutting it too; the counts add up.
+TEST(ExhaustiveSearch, TheClosestPassIsTheSameOnAnyThreadsAndRuns) {
+  const SelectionProblem p =
+      selectionProblem(ref().in.model, shortMotion(), ref().in.emlas, 200.0, 1e4);
+  for (const std::uint64_t limit : {std::uint64_t{20000}, std::uint64_t{40}}) {
+    ExhaustiveOptions o;
+    o.closest_limit = limit;
+    const ExhaustiveResult one = exhaustiveSearch(p, small(), o);
+    SCOPED_TRACE("closest_limit " + std::to_string(limit));
+    ASSERT_TRUE(one.front.empty());
+    ASSERT_TRUE(one.has_closest);
+    ASSERT_EQ(one.groups.size(), 1u);
+    std::uint64_t rejected = 0;
+    for (const auto& [reason, count] : one.rejected) rejected += count;
+    EXPECT_EQ(one.feasible + one.passed_alone + rejected, one.evaluated);
+    EXPECT_EQ(one.evaluated, one.groups[0].evaluated);
+    // The pass does run (more than the telescope alone and the seed) and, limited, is cut.
+    EXPECT_GT(one.evaluated, one.options[2] + 40);
+    EXPECT_EQ(one.closest_exact, limit == 20000);
+    for (const std::size_t threads : {2, 2, 2, 3, 2, 2}) {
+      o.threads = threads;
+      const ExhaustiveResult r = exhaustiveSearch(p, small(), o);
+      SCOPED_TRACE(std::to_string(threads) + " threads");
+      EXPECT_EQ(r.evaluated, one.evaluated);
+      EXPECT_EQ(r.feasible, one.feasible);
+      EXPECT_EQ(r.passed_alone, one.passed_alone);
+      EXPECT_EQ(r.rejected, one.rejected);
+      EXPECT_EQ(r.groups.at(0).evaluated, one.groups[0].evaluated);
+      EXPECT_EQ(r.final_evaluations, one.final_evaluations);
+      EXPECT_EQ(r.closest_exact, one.closest_exact);
+      ASSERT_TRUE(r.has_closest);
+      EXPECT_TRUE(sameChoice(r.closest.choice, one.closest.choice));
+      EXPECT_EQ(r.closest.evaluation.binding_utilisation_percent,
+                one.closest.evaluation.binding_utilisation_percent);
+    }
+  }
+}
+
 TEST(ExhaustiveSearch, RejectsNoObjectivesAndCancels) {
   ExhaustiveOptions o;
   o.objectives.clear();

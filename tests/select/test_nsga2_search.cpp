@@ -164,6 +164,48 @@ TEST(Nsga2Search, TheSameSeedGivesTheSameFrontSerialOrOnThreads) {
   EXPECT_EQ(a.feasible_in_population, b.feasible_in_population);
 }
 
+// The counts too: on threads (batch_fitness, the new vectors of a generation evaluated at once)
+// they are those of pagmo's serial calls in turn, run after run, though a generation of the
+// 729-design space repeats vectors (a duplicate evaluated twice at once once counted twice).
+TEST(Nsga2Search, TheCountsAreTheSameSerialOrOnThreadsRunAfterRun) {
+  const Nsga2Result& a = serialRun();
+  EXPECT_LT(a.fitness_evaluations, a.fitness_calls);  // cache hits: vectors repeat
+  std::size_t rejected = 0;
+  for (const auto& [reason, n] : a.rejected) rejected += n;
+  EXPECT_EQ(rejected + a.feasible_evaluations, a.fitness_evaluations);
+  for (int run = 0; run < 4; ++run) {
+    const Nsga2Result b = runNsga2(problem(), fitted(), searchOptions(true));
+    SCOPED_TRACE("run " + std::to_string(run));
+    EXPECT_EQ(b.fitness_calls, a.fitness_calls);
+    EXPECT_EQ(b.evaluations, a.evaluations);
+    EXPECT_EQ(b.fitness_evaluations, a.fitness_evaluations);
+    EXPECT_EQ(b.feasible_evaluations, a.feasible_evaluations);
+    EXPECT_EQ(b.rejected, a.rejected);
+    EXPECT_EQ(b.archive_refused, a.archive_refused);
+    EXPECT_EQ(b.feasible_in_population, a.feasible_in_population);
+    ASSERT_EQ(b.front.size(), a.front.size());
+    for (std::size_t i = 0; i < a.front.size(); ++i)
+      EXPECT_EQ(b.front[i].objectives, a.front[i].objectives);
+  }
+  // A cache smaller than a generation: its evictions replayed in turn too.
+  Nsga2Options small = searchOptions(false);
+  small.cache_size = 5;
+  small.generations = 10;
+  const Nsga2Result c = runNsga2(problem(), fitted(), small);
+  small.threads = true;
+  const Nsga2Result d = runNsga2(problem(), fitted(), small);
+  EXPECT_EQ(d.fitness_evaluations, c.fitness_evaluations);
+  EXPECT_EQ(d.rejected, c.rejected);
+  EXPECT_EQ(d.evaluations, c.evaluations);
+  EXPECT_GT(c.fitness_evaluations, runNsga2(problem(), fitted(),
+                                            [&] {
+                                              Nsga2Options o = small;
+                                              o.cache_size = 4096;
+                                              return o;
+                                            }())
+                                       .fitness_evaluations);  // the small cache misses more
+}
+
 // The archive keeps the front points that the final population's crowding may drop: with the
 // same seed (the archive does not change the evolution), every point of a run without it is
 // matched or dominated by a point of the run with it. The evaluations are accounted for: each
