@@ -6,6 +6,8 @@
 #include <gtest/gtest.h>
 
 #include <nlohmann/json.hpp>
+#include <regex>
+#include <set>
 
 #include "app/cli_runner.hpp"
 
@@ -192,6 +194,64 @@ TEST(SelectCommand, NothingFeasibleExitsThreeNamingTheClosest) {
   EXPECT_TRUE(s["designs"].empty());
   ASSERT_FALSE(s["closest_infeasible"].is_null());
   EXPECT_FALSE(s["closest_infeasible"]["feasible"].get<bool>());
+}
+
+// Every file of the output folder, by its path in it.
+std::set<std::string> outputFiles(const fs::path& dir) {
+  std::set<std::string> names;
+  for (const auto& e : fs::recursive_directory_iterator(dir))
+    if (e.is_regular_file()) names.insert(fs::relative(e.path(), dir).string());
+  return names;
+}
+
+// A file with its wall-clock times blanked: selection.json's search_s and the report's "in 0.25 s".
+std::string withoutTimes(const std::string& text) {
+  static const std::regex search_s(R"re("search_s": [^,\n]*)re"),
+      report(R"re(, in [0-9.]+&nbsp;s\.)re");
+  return std::regex_replace(std::regex_replace(text, search_s, "\"search_s\": _"), report,
+                            ", in _ s.");
+}
+
+// The same input gives the same outputs, but for the wall-clock times: the closest pass of an
+// infeasible exhaustive search and NSGA-II on the machine's threads (their counts once hung on
+// the threads' timing), three runs each.
+TEST(SelectCommand, RunsOfTheSameInputWriteTheSameBytesButTheTimes) {
+  TempDir dir;
+  const std::pair<std::string, std::string> cases[] = {
+      {"  required_life_h: 10000\n  stroke: duty\n", ""},
+      {"  required_life_h: 1000\n  stroke: duty\n"
+       "  nsga2: {population: 32, generations: 30, seed: 3}\n",
+       " --search nsga2"}};
+  for (const auto& [selection, search] : cases) {
+    SCOPED_TRACE(search);
+    const fs::path config = dir.path() / "study.yaml";
+    writeFile(config, shortSelection(selection));
+    std::vector<fs::path> outs;
+    for (int run = 0; run < 3; ++run) {
+      outs.push_back(dir.path() / ("out" + search + std::to_string(run)));
+      const Result r =
+          runHdmm("select " + quoted(config.string()) + " --catalogue " + quoted(kCatalogue) +
+                      " --out " + quoted(outs.back().string()) + search + " --no-figures",
+                  dir.path());
+      ASSERT_EQ(r.exit_code, search.empty() ? 3 : 0) << r.err << r.out;
+    }
+    const std::set<std::string> names = outputFiles(outs[0]);
+    for (const char* f : {"selection.json", "rejections.csv", "designs.csv", "report.html"})
+      EXPECT_TRUE(names.count(f)) << f;
+    EXPECT_GT(readJson(outs[0] / "selection.json")["evaluated"].get<std::size_t>(), 300u);
+    for (std::size_t run = 1; run < outs.size(); ++run) {
+      ASSERT_EQ(outputFiles(outs[run]), names);
+      for (const std::string& n : names) {
+        const std::string x = withoutTimes(readFile(outs[0] / n));
+        const std::string y = withoutTimes(readFile(outs[run] / n));
+        if (x == y) continue;
+        std::size_t at = 0;
+        while (at < x.size() && at < y.size() && x[at] == y[at]) ++at;
+        ADD_FAILURE() << n << " differs at byte " << at << ": '" << x.substr(at, 60) << "' vs '"
+                      << y.substr(at, 60) << "'";
+      }
+    }
+  }
 }
 
 TEST(SelectCommand, BadSelectionSectionsGetOneLineAndNoOutput) {
