@@ -63,7 +63,7 @@ def python_selection(feasible_problem):
 
 def without_timing(summary):
     """selection.json without search_s, the search's wall time (the one field that differs
-    between two runs of the exhaustive search on a feasible problem)."""
+    between two runs of a search)."""
     return {k: v for k, v in summary.items() if k != "search_s"}
 
 
@@ -143,6 +143,15 @@ def test_the_closest_rejected_candidate_evaluates_infeasible_with_its_binding(se
     assert closest["binding"] == "lift: screw L10 life"
     assert closest["binding_utilisation_percent"] > 100
     assert result.summary["closest_infeasible"]["binding"] == closest["binding"]
+    # The CLI's summary, counts of the closest pass included (they do not hang on the threads'
+    # timing).
+    out = select_dir / "cli-infeasible"
+    done = run_cli(["select", select_dir / "infeasible.yaml", "--catalogue", CATALOGUE, "--out",
+                    out, "--no-figures"], cwd=select_dir)
+    assert done.returncode == 3, done.stderr
+    cli = json.loads((out / "selection.json").read_text(encoding="utf-8"))
+    assert without_timing(result.summary) == without_timing(cli)
+    assert cli["evaluated"] > 0
     e = problem.evaluate(closest["parts"])
     assert e["feasible"] is False
     for key in ("binding", "binding_utilisation_percent", "energy_J", "mass_kg", "price_EUR"):
@@ -257,7 +266,8 @@ def test_nsga2_designs_are_the_cli_s(select_dir, feasible_problem):
     cli = json.loads((out / "selection.json").read_text(encoding="utf-8"))
     summary = feasible_problem.select(search="nsga2").summary
     assert summary["method"] == cli["method"] == "nsga2"
-    # The designs bit for bit. The counts (evaluated, feasible, evaluations_passed, rejected)
-    # are left out: they differ by a few between two runs of the CLI itself.
-    assert summary["designs"] == cli["designs"]
+    # The designs bit for bit, and the counts: NSGA-II's threads evaluate a generation's new
+    # vectors replaying the calls in turn, so they do not hang on the timing.
+    assert without_timing(summary) == without_timing(cli)
     assert len(summary["designs"]) > 0
+    assert cli["evaluated"] > 0

@@ -163,7 +163,7 @@ class Nsga2Problem {
  private:
   struct State;
   State& state() const;
-  std::shared_ptr<State> state_;  // shared by pagmo's copies (thread_bfe)
+  std::shared_ptr<State> state_;  // shared by pagmo's copies (batch_fitness on threads)
 };
 
 }  // namespace hdmm::selection
