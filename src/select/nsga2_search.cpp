@@ -1,10 +1,12 @@
 #include "hdmm/select/nsga2_search.hpp"
 
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
 #include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <deque>
-#include <exception>
 #include <limits>
 #include <map>
 #include <mutex>
@@ -17,7 +19,6 @@
 #include <set>
 #include <sstream>
 #include <stdexcept>
-#include <thread>
 #include <utility>
 
 namespace hdmm::selection {
@@ -451,28 +452,15 @@ std::vector<double> Nsga2Problem::batch_fitness(const std::vector<double>& dvs) 
   }
   std::vector<CandidateEvaluation> evaluations(misses.size());
   std::vector<std::vector<double>> values(misses.size());
-  std::atomic<std::size_t> next{0};
-  const std::size_t threads =
-      std::min<std::size_t>(std::max(1u, std::thread::hardware_concurrency()), misses.size());
-  std::vector<std::exception_ptr> errors(threads);
-  const auto work = [&](std::size_t t) {
-    try {
-      for (std::size_t j = next++; j < misses.size(); j = next++) {
-        evaluations[j] = S.evaluate(decode(xs[misses[j]]));
-        values[j] = penalised(evaluations[j]);
-      }
-    } catch (...) {
-      errors[t] = std::current_exception();
-      next = misses.size();
-    }
-  };
-  {
-    std::vector<std::jthread> pool;
-    for (std::size_t t = 1; t < threads; ++t) pool.emplace_back(work, t);
-    if (threads > 0) work(0);
-  }
-  for (const std::exception_ptr& e : errors)
-    if (e) std::rethrow_exception(e);
+  // On TBB's pool, as pagmo's thread_bfe: its threads outlive the batch, and so do their
+  // evaluation workspaces (candidate.cpp).
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, misses.size()),
+                    [&](const tbb::blocked_range<std::size_t>& range) {
+                      for (std::size_t j = range.begin(); j != range.end(); ++j) {
+                        evaluations[j] = S.evaluate(decode(xs[misses[j]]));
+                        values[j] = penalised(evaluations[j]);
+                      }
+                    });
   for (auto& [x, f] : cache)
     if (f.empty()) f = values[pending.at(x)];
   std::vector<double> result;
