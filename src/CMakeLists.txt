@@ -107,5 +107,6 @@ add_library(hdmm_select
 add_library(hdmm::select ALIAS hdmm_select)
 # NSGA-II (select/nsga2_search.cpp); pagmo brings Boost and TBB (its batch's evaluations).
 find_package(pagmo REQUIRED)
+find_package(TBB REQUIRED)
 target_link_libraries(hdmm_select PUBLIC hdmm PRIVATE nlohmann_json::nlohmann_json Threads::Threads Pagmo::pagmo TBB::tbb)
 hdmm_unity_build(hdmm_select select/nsga2_search.cpp)

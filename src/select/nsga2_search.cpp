@@ -217,10 +217,14 @@ struct Nsga2Problem::State {
   std::size_t fitness_evaluations = 0, feasible_evaluations = 0;
   std::map<std::string, std::size_t> rejected;
 
-  void record(const std::vector<double>& x, const std::vector<double>& f,
-              const CandidateEvaluation& c) {
+  // An evaluation's outcome: feasible, or its binding check.
+  struct Outcome {
+    bool feasible = false;
+    std::string binding;
+  };
+  void record(const std::vector<double>& x, const std::vector<double>& f, const Outcome& c) {
     ++fitness_evaluations;
-    if (!c.feasible()) {
+    if (!c.feasible) {
       ++rejected[c.binding];
       return;
     }
@@ -390,7 +394,7 @@ std::vector<double> Nsga2Problem::fitness(const std::vector<double>& x) const {
   const CandidateEvaluation c = S.evaluate(decode(x));
   std::vector<double> f = penalised(c);
   const std::lock_guard<std::mutex> lock(S.mutex);
-  S.record(x, f, c);
+  S.record(x, f, {c.feasible(), c.binding});
   if (S.cache_size > 0) {
     if (S.cache.emplace(x, f).second) {
       S.order.push_back(x);
@@ -450,15 +454,16 @@ std::vector<double> Nsga2Problem::batch_fitness(const std::vector<double>& dvs) 
       }
     }
   }
-  std::vector<CandidateEvaluation> evaluations(misses.size());
+  std::vector<State::Outcome> outcomes(misses.size());  // not the evaluations: they are large
   std::vector<std::vector<double>> values(misses.size());
   // On TBB's pool, as pagmo's thread_bfe: its threads outlive the batch, and so do their
   // evaluation workspaces (candidate.cpp).
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, misses.size()),
                     [&](const tbb::blocked_range<std::size_t>& range) {
                       for (std::size_t j = range.begin(); j != range.end(); ++j) {
-                        evaluations[j] = S.evaluate(decode(xs[misses[j]]));
-                        values[j] = penalised(evaluations[j]);
+                        const CandidateEvaluation c = S.evaluate(decode(xs[misses[j]]));
+                        values[j] = penalised(c);
+                        outcomes[j] = {c.feasible(), c.binding};
                       }
                     });
   for (auto& [x, f] : cache)
@@ -470,8 +475,7 @@ std::vector<double> Nsga2Problem::batch_fitness(const std::vector<double>& dvs) 
     result.insert(result.end(), f.begin(), f.end());
   }
   const std::lock_guard<std::mutex> lock(S.mutex);
-  for (std::size_t j = 0; j < misses.size(); ++j)
-    S.record(xs[misses[j]], values[j], evaluations[j]);
+  for (std::size_t j = 0; j < misses.size(); ++j) S.record(xs[misses[j]], values[j], outcomes[j]);
   S.cache = std::move(cache);
   S.order = std::move(order);
   return result;
