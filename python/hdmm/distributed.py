@@ -33,6 +33,7 @@ from typing import Any, Callable, Hashable, Iterable, Literal, Optional, TypeVar
 
 import cloudpickle
 import distributed
+import numpy
 
 import hdmm
 
@@ -105,8 +106,11 @@ class _StudyUnit:
     def _kept(self, result: hdmm.Study) -> hdmm.Study:
         if self.keep == "all":
             return result
-        state = result.__getstate__()
-        state["series"] = []
+        # The pickled state of a Study (Study.__getstate__) without its series, which
+        # __getstate__ would copy out of the run only to be dropped here.
+        state = {"summary_json": result.summary_json, "warnings": result.warnings,
+                 "actuators": result.actuators, "payloads_kg": numpy.array(result.payloads_kg),
+                 "series": [], "feasible": result.feasible, "compute_s": result.compute_s}
         stored = hdmm.Study.__new__(hdmm.Study)
         stored.__setstate__(state)
         return stored
