@@ -110,6 +110,15 @@ def test_extract_returns_its_values_of_the_local_studies(client):
         hdmm.distributed.map_studies(client, variations, base=base, extract=3)
 
 
+class NoCluster:
+    """A stand-in client that fails the test if anything is submitted to it."""
+
+    def map(self, *args, **kwargs):
+        raise AssertionError("submitted")
+
+    gather = map
+
+
 def small_catalogue_ids():
     """The catalogue ids of the small test catalogue, per part kind."""
     return {kind: [e["id"] for e in yaml.safe_load(
@@ -158,10 +167,6 @@ def test_candidates_equal_the_local_evaluation(client, problem):
 
 
 def test_a_bad_candidate_raises_before_anything_is_submitted(problem):
-    class NoCluster:
-        def map(self, *args, **kwargs):
-            raise AssertionError("submitted")
-
     candidates = random_candidates(problem, 3, seed=1)
     candidates[2]["tilt"] = ("no-such-motor",) + candidates[2]["tilt"][1:]
     with pytest.raises(ValueError, match='tilt.motor: got "no-such-motor"'):
@@ -171,12 +176,6 @@ def test_a_bad_candidate_raises_before_anything_is_submitted(problem):
 
 
 def test_bad_variation_raises_before_anything_is_submitted():
-    class NoCluster:
-        def map(self, *args, **kwargs):
-            raise AssertionError("submitted")
-
-        gather = map
-
     variations = [{LEAD: 0.01}, {LEAD: 0.012}, {LEAD: -0.01}]
     with pytest.raises(hdmm.ConfigError) as caught:
         hdmm.distributed.map_studies(NoCluster(), variations, base=short_config())
