@@ -2,7 +2,6 @@
 bad config of tests/data/bad (run through the CLI of the same build as well), and for the
 changes made with Config.set."""
 
-import pathlib
 import re
 
 import pytest

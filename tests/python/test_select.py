@@ -4,7 +4,6 @@ with the small test catalogue: selection.json, designs.csv, the bad catalogues' 
 evaluate() on designs the search evaluated itself."""
 
 import json
-import pathlib
 import pickle
 import shutil
 
